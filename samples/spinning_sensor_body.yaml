@@ -12,8 +12,8 @@ name: spinning_sensor_body
 simulation:
   t_end: 10 s
   output_step: 0.05 s
-  rtol: 1e-11
-  atol: 1e-13
+  rtol: 1e-13             # the closed-form check is at 1e-9 over 20 rad of spin: the attitude
+  atol: 1e-14             # phase error of the integration must stay below it
   method: adams
 bodies:
   - name: rotor

@@ -103,7 +103,7 @@ void AddToParent(const Eigen::MatrixXd& b, const Hinge& hinge, TreeHinge* th,
     for (int j = 0; j < 6; ++j)  // lower triangle only: Cholesky6 reads no more
       for (int i = j; i < 6; ++i) M(i, j) += T.col(i).dot(T.col(j));
   } else {
-    M.noalias() += T.transpose() * T;
+    M.noalias() += T.transpose().lazyProduct(T);  // small: no GEMM packing
   }
   Eigen::Map<Vec<kN>>(parent->G.data(), n).noalias() += T.transpose() * th->s;
 }
@@ -123,7 +123,8 @@ void CalcChildAcceleration(const ArticulatedBody& child, const TreeHinge& th, bo
   const int n = static_cast<int>(child.M.rows());
   Eigen::Map<Vec<kN>> a(U_dot->data(), n);
   a = Eigen::Map<const Vec<kN>>(child.G.data(), n);
-  if (constrained) a.noalias() += Eigen::Map<const Eigen::Matrix<double, kN, 6>>(th.Z.data(), n, 6) * lambda6;
+  if (constrained)
+    a.noalias() += Eigen::Map<const Eigen::Matrix<double, kN, 6>>(th.Z.data(), n, 6) * lambda6;
   Factor<kN>(child).matrixU().solveInPlace(a);
 }
 
@@ -185,7 +186,7 @@ ConstraintSolver::ConstraintSolver(
 bool ConstraintSolver::SolveTree(const Model& model, const Eigen::VectorXd& rhs, Workspace* ws,
                                  Eigen::VectorXd* lambda) {
   for (int j = 0; j < model.num_bodies(); ++j) {
-    articulated_[j].M = ws->bodies[j].m;
+    articulated_[j].M = ws->bodies[j].m_eom;
     articulated_[j].G = ws->bodies[j].G;
   }
   // Tip to base: factor each body once all its children have been added to it.

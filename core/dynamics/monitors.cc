@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/dynamics/environment.h"
+#include "core/dynamics/momentum_wheels.h"
 
 namespace flexdyn::dynamics {
 
@@ -18,6 +19,7 @@ Monitors CalcMonitors(const Model& model, const Workspace& ws) {
     mon.kinetic += 0.5 * bw.U.dot(p);
     if (body.num_modes > 0) mon.potential += 0.5 * bw.xi.dot(body.stiffness * bw.xi);
   }
+  AddWheelMomentumAndEnergy(model, ws, &mon.H_N, &mon.kinetic);  // relative spin, II-102
   double closure2 = 0.0;
   int rows = 0;
   for (int k = 0; k < model.num_hinges(); ++k) {

@@ -5,6 +5,8 @@
 
 #include "core/dynamics/applied_forces.h"
 #include "core/dynamics/constraint_solver.h"
+#include "core/dynamics/generalized_inputs.h"
+#include "core/dynamics/momentum_wheels.h"
 #include "core/dynamics/multibody_kinematics.h"
 
 namespace flexdyn::dynamics {
@@ -140,7 +142,12 @@ bool CalcMassMatricesAndForces(const Model& model, double t, Workspace* ws, Eval
     BodyWork& bw = ws->bodies[j];
     if (body.num_modes > 0) {
       body.inertia.CalcMassMatrix(bw.xi, &bw.m);
-      bw.m_llt.compute(bw.m);
+      if (model.wheels_on_body(j).empty()) {
+        bw.m_eom = bw.m;
+      } else {
+        CalcWheelMassMatrix(model, j, bw.xi, bw.m, &bw.m_eom);  // momentum_wheels.h
+      }
+      bw.m_llt.compute(bw.m_eom);
     }
     if (bw.m_llt.info() != Eigen::Success) {
       status->ok = false;
@@ -169,7 +176,8 @@ void AddHingeSpringForces(const Model& model, Workspace* ws) {
 }
 
 // Step 5: Lagrange multipliers (II-6) and body accelerations (II-1).
-bool CalcMultipliersAndAccelerations(const Model& model, double t, Workspace* ws, EvalStatus* status) {
+bool CalcMultipliersAndAccelerations(const Model& model, double t, Workspace* ws,
+                                     EvalStatus* status) {
   Eigen::VectorXd& rhs = ws->constraint_rhs;
   for (int k = 0; k < model.num_hinges(); ++k) {
     const Hinge& hinge = model.hinge(k);
@@ -231,6 +239,7 @@ void AssembleStateDerivative(const Model& model, Workspace* ws, Eigen::VectorXd*
   }
   const std::vector<int>& ind = model.independent_speeds();
   for (size_t i = 0; i < ind.size(); ++i) (*ydot)(nq + static_cast<int>(i)) = u_dot(ind[i]);
+  if (model.num_wheels() > 0) CalcWheelRates(model, *ws, ydot);
 }
 
 }  // namespace
@@ -238,7 +247,8 @@ void AssembleStateDerivative(const Model& model, Workspace* ws, Eigen::VectorXd*
 void CalcAllSpeeds(const Model& model, double t, const Eigen::VectorXd& y, Workspace* ws,
                    Eigen::VectorXd* u) {
   const int nq = model.num_positions();
-  UpdatePositions(model, t, y.head(nq), ws);
+  // y itself rather than y.head(nq), which would be copied: only its positions are read.
+  UpdatePositions(model, t, y, ws);
   u->setZero(model.num_speeds());
   const std::vector<int>& ind = model.independent_speeds();
   for (size_t i = 0; i < ind.size(); ++i) (*u)(ind[i]) = y(nq + static_cast<int>(i));
@@ -255,12 +265,15 @@ EvalStatus CalcStateDerivative(const Model& model, double t, const Eigen::Vector
   if (!CheckFinite(model, t, y, "state ", &status)) return status;
   // Steps 1-3: positions, kinematic coefficients, dependent velocities, position rates.
   CalcAllSpeeds(model, t, y, ws, &ws->u_state);
+  if (model.num_wheels() > 0) UpdateWheels(model, t, y, ws);
   CalcLoopHingeRates(model, ws);
   if (!CalcHingeTerms(model, t, ws, &status)) return status;
   // Step 4: mass matrices and force vectors.
   if (!CalcMassMatricesAndForces(model, t, ws, &status)) return status;
   AddHingeSpringForces(model, ws);
   AddAppliedForces(model, t, ws);
+  if (ws->input_forces.size() > 0) AddGeneralizedInputForces(model, ws->input_forces, ws);
+  if (model.num_wheels() > 0) AddWheelForces(model, ws);
   // Step 5: Lagrange multipliers (II-6) and accelerations (II-1).
   if (!CalcMultipliersAndAccelerations(model, t, ws, &status)) return status;
   AssembleStateDerivative(model, ws, ydot);

@@ -1,6 +1,7 @@
 #include "core/dynamics/workspace.h"
 
 #include "core/dynamics/constraint_solver.h"
+#include "core/dynamics/momentum_wheels.h"
 
 namespace flexdyn::dynamics {
 namespace {
@@ -32,7 +33,8 @@ Workspace::Workspace(const Model& model)
     // A rigid body's [m] is constant: formed and factored here once (state_derivative.cc
     // refreshes those of flexible bodies).
     model.body(b).inertia.CalcMassMatrix(bw.xi, &bw.m);
-    bw.m_llt.compute(bw.m);
+    CalcWheelMassMatrix(model, b, bw.xi, bw.m, &bw.m_eom);
+    bw.m_llt.compute(bw.m_eom);
     bw.G.setZero(6 + n);
     bw.momentum.setZero(6 + n);
     bw.force.setZero(6 + n);
@@ -43,6 +45,7 @@ Workspace::Workspace(const Model& model)
     const Hinge& hinge = model.hinge(k);
     for (int c = 0; c < 3; ++c) hinges[k].coords.theta(c) = hinge.coords[c].initial;
   }
+  wheels.resize(model.num_wheels());
   u.setZero(model.num_speeds());
   lambda.setZero(model.num_constraints());
   u_state.setZero(model.num_speeds());

@@ -18,14 +18,29 @@ struct BodyWork {
   Eigen::Vector3d p_NB_N = Eigen::Vector3d::Zero();    ///< reference point position
   Eigen::VectorXd xi, xi_dot;                          ///< (N)
   Eigen::VectorXd U;      ///< (6+N) [w_NB_B, v_NB_B, xi_dot]
-  Eigen::MatrixXd m;      ///< (6+N)^2 mass matrix [m](xi), II-86
-  Eigen::LLT<Eigen::MatrixXd> m_llt;  ///< [m] = L L^T (constant for rigid bodies)
+  Eigen::MatrixXd m;      ///< (6+N)^2 mass matrix [m](xi), II-86 (locked wheels included)
+  /// [m] of the equations of motion: [m] less the spin inertia of variable-speed wheels
+  /// (core/dynamics/momentum_wheels.h); equal to [m] on bodies without them.
+  Eigen::MatrixXd m_eom;
+  Eigen::LLT<Eigen::MatrixXd> m_llt;  ///< [m_eom] = L L^T (constant for rigid bodies)
   Eigen::VectorXd G;      ///< (6+N) force vector {G}, II-85
   Eigen::VectorXd U_dot;  ///< (6+N)
   // Scratch of the evaluation, sized once by the Workspace constructor.
   Eigen::VectorXd momentum;       ///< (6+N) [m] U, II-49
   Eigen::VectorXd force;          ///< (6+N) {G} plus the constraint forces [b]^T lambda
   Eigen::VectorXd G_c, elastic;   ///< (6+N), (N)
+};
+
+/// A momentum wheel during an evaluation (core/dynamics/momentum_wheels.h), frames in the names.
+struct WheelWork {
+  double angle = 0.0, speed = 0.0;                  ///< rad, rad/s relative to the sensor triad
+  double motor_torque = 0.0, shaft_torque = 0.0;    ///< N m: command after limits; net of friction
+  Eigen::Matrix3d R_BS = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d rho_B = Eigen::Vector3d::Zero();  ///< point position in B, m
+  Eigen::Vector3d a_B = Eigen::Vector3d::UnitZ();   ///< spin axis along B
+  Eigen::Vector3d w_NS_B = Eigen::Vector3d::Zero(); ///< sensor triad angular velocity, along B
+  double a_dot_bdotU = 0.0;  ///< a^T (b^_dot U), rad/s^2 (II-107)
+  Eigen::MatrixXd Jsigma;    ///< (3 x N) elastic rotation Jacobian at the point
 };
 
 /// A hinge with constrained coordinates acting on a body: its rows of II-5 load the body
@@ -74,6 +89,13 @@ class Workspace {
   Eigen::VectorXd u_state;         ///< all speeds from the state (num_speeds)
   Eigen::VectorXd u_dot;           ///< all speed rates (num_speeds)
   Eigen::VectorXd constraint_rhs;  ///< right-hand side of II-6 (num_constraints)
+  /// Generalized input forces along the speeds (num_speeds, core/dynamics/generalized_inputs.h),
+  /// or empty for none: the plant inputs of linear analysis.
+  Eigen::VectorXd input_forces;
+  std::vector<WheelWork> wheels;
+  /// Wheel motor torque commands added to the model's (num_wheels, N m), or empty: set by
+  /// controllers and by linear analysis (plant inputs "wheel.<name>.torque").
+  Eigen::VectorXd wheel_torque_commands;
 };
 
 }  // namespace flexdyn::dynamics

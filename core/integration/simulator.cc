@@ -10,6 +10,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/dynamics/momentum_wheels.h"
 #include "core/dynamics/monitors.h"
 #include "core/dynamics/sensor_outputs.h"
 #include "core/dynamics/state_derivative.h"
@@ -92,6 +93,10 @@ Eigen::VectorXd OutputRow(const Model& model, double t, const Eigen::VectorXd& y
   Eigen::VectorXd sensors;
   dynamics::CalcSensorOutputs(model, t, ws, &sensors);
   row.segment(c, sensors.size()) = sensors;
+  c += static_cast<int>(sensors.size());
+  Eigen::VectorXd wheels;
+  dynamics::CalcWheelOutputs(model, ws, &wheels);
+  row.segment(c, wheels.size()) = wheels;
   return row;
 }
 
@@ -123,6 +128,7 @@ std::vector<std::string> OutputColumns(const Model& model) {
     for (int c : h.constrained_coords)
       cols.push_back("lambda." + h.name + "." + kHingeCoordinateNames[c]);
   for (const std::string& s : dynamics::SensorOutputColumns(model)) cols.push_back(s);
+  for (const std::string& s : dynamics::WheelOutputColumns(model)) cols.push_back(s);
   return cols;
 }
 

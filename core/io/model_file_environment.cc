@@ -117,6 +117,7 @@ class EnvironmentReader {
   void ReadSensors(const Item& item);
   void ReadLoads(const Item& item);
   void ReadEnvironment(const Item& item);
+  void ReadWheels(const Item& item);
 
  private:
   using Fields = std::map<std::string, Item>;
@@ -318,6 +319,13 @@ class EnvironmentReader {
   void ReadComponent(const Item& item, const Dimension& dimension, LoadFunctionSpec* function);
   void ReadTable(const Item& item, const Dimension& dimension, TimeFunctionSpec* function);
   void ReadCentralBody(const Item& item, CentralBodySpec* cb);
+  void ReadWheel(const Item& item, WheelSpec* wheel);
+  bool Boolean(const Item& item, bool* value) {
+    std::string s;
+    if (!Choice(item, {"true", "false"}, &s)) return false;
+    *value = s == "true";
+    return true;
+  }
 
   std::string file_;
   Diagnostics* diags_;
@@ -826,6 +834,101 @@ void EnvironmentReader::ReadCentralBody(const Item& item, CentralBodySpec* cb) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// wheels: (CR-144020 section II.E.1)
+
+void EnvironmentReader::ReadWheels(const Item& item) {
+  if (item.IsNull()) return;
+  if (!item.node.IsSequence()) {
+    Error(item, "expected a list of wheels, got " + DescribeNode(item.node),
+          "write each wheel as an item '- name: ...'");
+    return;
+  }
+  std::map<std::string, int> lines;
+  for (size_t i = 0; i < item.node.size(); ++i) {
+    WheelSpec wheel;
+    ReadWheel(Child(item.node[i], "wheels[" + std::to_string(i) + "]"), &wheel);
+    if (!wheel.name.empty()) {
+      auto [it, inserted] = lines.emplace(wheel.name, wheel.loc.line);
+      if (!inserted)
+        diags_->Error(wheel.loc, "wheels[" + wheel.name + "].name",
+                      "duplicate wheel name " + Quote(wheel.name) + " (first used at line " +
+                          std::to_string(it->second) + ")",
+                      "give every wheel a different name");
+    }
+    spec_->wheels.push_back(std::move(wheel));
+  }
+}
+
+void EnvironmentReader::ReadWheel(const Item& raw_item, WheelSpec* wheel) {
+  Item item = raw_item;
+  wheel->loc = item.loc;
+  wheel->torque.loc = item.loc;
+  if (!item.node.IsMap()) {
+    Error(item, "expected a wheel (a map with name, sensor, spin_axis, spin_inertia, ...), got " +
+                    DescribeNode(item.node));
+    return;
+  }
+  const YAML::Node name_node = item.node["name"];
+  if (name_node.IsDefined() && name_node.IsScalar() && IsValidName(name_node.Scalar()))
+    item.field = "wheels[" + name_node.Scalar() + "]";
+  Fields f;
+  if (!MapEntries(item,
+                  {"name", "sensor", "spin_axis", "spin_inertia", "transverse_inertia", "mass",
+                   "inertia_in_body", "constant_speed", "initial_speed", "initial_angle", "torque",
+                   "max_torque", "max_speed", "viscous_friction", "coulomb_friction",
+                   "coulomb_speed", "static_imbalance", "dynamic_imbalance"},
+                  "a wheel", &f))
+    return;
+  if (const Item* name = Find(f, "name")) {
+    Name(*name, "wheel", &wheel->name);
+  } else {
+    Error(item, "wheel has no name", "add 'name: <wheel name>'");
+  }
+  if (const Item* sensor = Find(f, "sensor")) {
+    if (ExpectScalar(*sensor, "a sensor name")) {
+      wheel->sensor = sensor->node.Scalar();
+      if (!sensor_lines_.count(wheel->sensor)) {
+        std::vector<std::string> names;
+        for (const auto& [n, line] : sensor_lines_) names.push_back(n);
+        const std::string guess = ClosestMatch(wheel->sensor, names);
+        Error(*sensor, "unknown sensor " + Quote(wheel->sensor),
+              names.empty() ? "a wheel sits at a sensor point: add the point to 'sensors'"
+              : guess.empty() ? "known sensors: " + ListWords(names)
+                              : "did you mean '" + guess + "'?");
+      }
+    }
+  } else {
+    Error(item, "wheel has no sensor", "add 'sensor: <sensor name>' (the wheel's mounting point)");
+  }
+  if (const Item* axis = Find(f, "spin_axis")) {
+    std::string value;
+    if (Choice(*axis, {"l", "m", "n"}, &value)) wheel->spin_axis = value == "l" ? 0 : value == "m" ? 1 : 2;
+  }
+  auto quantity = [&](const char* key, const Dimension& d, double* value) {
+    if (const Item* v = Find(f, key)) Quantity(*v, d, value);
+  };
+  if (!Find(f, "spin_inertia")) Error(item, "wheel has no spin_inertia", "add 'spin_inertia: 0.05 kg m^2'");
+  quantity("spin_inertia", kInertia, &wheel->spin_inertia);
+  quantity("transverse_inertia", kInertia, &wheel->transverse_inertia);
+  quantity("mass", kMass, &wheel->mass);
+  if (const Item* v = Find(f, "inertia_in_body")) Boolean(*v, &wheel->inertia_in_body);
+  if (const Item* v = Find(f, "constant_speed")) Boolean(*v, &wheel->constant_speed);
+  quantity("initial_speed", kAngularRate, &wheel->initial_speed);
+  quantity("initial_angle", kAngle, &wheel->initial_angle);
+  if (const Item* torque = Find(f, "torque")) ReadComponent(*torque, kTorque, &wheel->torque);
+  quantity("max_torque", kTorque, &wheel->max_torque);
+  quantity("max_speed", kAngularRate, &wheel->max_speed);
+  quantity("viscous_friction", kRotationalDamping, &wheel->viscous_friction);
+  quantity("coulomb_friction", kTorque, &wheel->coulomb_friction);
+  quantity("coulomb_speed", kAngularRate, &wheel->coulomb_speed);
+  quantity("static_imbalance", kFirstMoment, &wheel->static_imbalance);
+  quantity("dynamic_imbalance", kInertia, &wheel->dynamic_imbalance);
+  if (!wheel->inertia_in_body && !Find(f, "transverse_inertia"))
+    Error(item, "a wheel added to its body (inertia_in_body: false) needs transverse_inertia",
+          "add 'transverse_inertia: <J_T>' (and 'mass')");
+}
+
+// ---------------------------------------------------------------------------------------------
 // Writer
 
 void EmitVector(YAML::Emitter& out, const Eigen::VectorXd& v) {
@@ -916,7 +1019,7 @@ void EmitComponents(YAML::Emitter& out, const char* key,
 }  // namespace
 
 const std::vector<std::string>& EnvironmentSectionKeys() {
-  static const std::vector<std::string> kKeys = {"sensors", "loads", "environment"};
+  static const std::vector<std::string> kKeys = {"sensors", "loads", "environment", "wheels"};
   return kKeys;
 }
 
@@ -940,6 +1043,7 @@ void ReadEnvironmentSections(const YAML::Node& root, const std::string& path,
   if (root["sensors"].IsDefined()) reader.ReadSensors(item("sensors"));
   if (root["loads"].IsDefined()) reader.ReadLoads(item("loads"));
   if (root["environment"].IsDefined()) reader.ReadEnvironment(item("environment"));
+  if (root["wheels"].IsDefined()) reader.ReadWheels(item("wheels"));
 }
 
 void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
@@ -990,6 +1094,37 @@ void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
           << (l.frame == LoadSpec::Frame::kInertial ? "inertial" : "body");
       EmitComponents(out, "force", l.force);
       EmitComponents(out, "torque", l.torque);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  if (!spec.wheels.empty()) {
+    out << YAML::Key << "wheels" << YAML::Value << YAML::BeginSeq;
+    for (const WheelSpec& w : spec.wheels) {
+      const WheelSpec d;  // defaults are not written
+      auto emit_if_set = [&](const char* key, double value, double default_value) {
+        if (value != default_value) EmitNumber(out, key, value);
+      };
+      out << YAML::BeginMap;
+      out << YAML::Key << "name" << YAML::Value << w.name;
+      out << YAML::Key << "sensor" << YAML::Value << w.sensor;
+      out << YAML::Key << "spin_axis" << YAML::Value << (w.spin_axis == 0 ? "l" : w.spin_axis == 1 ? "m" : "n");
+      EmitNumber(out, "spin_inertia", w.spin_inertia);
+      EmitNumber(out, "transverse_inertia", w.transverse_inertia);
+      emit_if_set("mass", w.mass, d.mass);
+      out << YAML::Key << "inertia_in_body" << YAML::Value << (w.inertia_in_body ? "true" : "false");
+      out << YAML::Key << "constant_speed" << YAML::Value << (w.constant_speed ? "true" : "false");
+      EmitNumber(out, "initial_speed", w.initial_speed);
+      emit_if_set("initial_angle", w.initial_angle, d.initial_angle);
+      out << YAML::Key << "torque" << YAML::Value;
+      EmitComponent(out, w.torque);
+      emit_if_set("max_torque", w.max_torque, d.max_torque);
+      emit_if_set("max_speed", w.max_speed, d.max_speed);
+      emit_if_set("viscous_friction", w.viscous_friction, d.viscous_friction);
+      emit_if_set("coulomb_friction", w.coulomb_friction, d.coulomb_friction);
+      emit_if_set("coulomb_speed", w.coulomb_speed, d.coulomb_speed);
+      emit_if_set("static_imbalance", w.static_imbalance, d.static_imbalance);
+      emit_if_set("dynamic_imbalance", w.dynamic_imbalance, d.dynamic_imbalance);
       out << YAML::EndMap;
     }
     out << YAML::EndSeq;

@@ -193,7 +193,7 @@ void SetModalBlock(int row, const Rated3& m1, const Eigen::MatrixXd& K1, const R
 //   b_q = [ M R_QB          0      M R_QB J_q sigma_q ]     M = pi^-1 (I for quaternion hinges)
 //         [ -C Skew(rho_q)  C      C h_q              ]     C = R_PQ R_QB
 //   b_p = [ A               0      A J_p sigma_p      ]     A = -M R_QP R_PB
-//         [ R_PB Skew(rho_p) + Skew(delta) R_PB   -R_PB   -R_PB h_p + Skew(delta) R_PB J_p sigma_p ]
+//         [ R_PB Skew(rho_p) + Skew(delta) R_PB  -R_PB  -R_PB h_p + Skew(delta) R_PB J_p sigma_p ]
 void Coefficients(const Hinge& hinge, const HingeCoordinates& coords, const HingeRates& rates,
                   const Eigen::VectorXd& xi_p, const Eigen::VectorXd& xi_dot_p,
                   const Eigen::VectorXd& xi_q, const Eigen::VectorXd& xi_dot_q,

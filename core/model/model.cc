@@ -97,17 +97,19 @@ double SpringLaw::Energy(double x) const {
 std::vector<std::string> Model::state_names() const {
   std::vector<std::string> names = position_names_;
   for (int i : independent_speeds_) names.push_back(speed_names_[i]);
+  names.insert(names.end(), aux_state_names_.begin(), aux_state_names_.end());
   return names;
 }
 
-std::shared_ptr<const Model> Compile(const ModelSpec& spec, const CompileOptions& options,
+std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOptions& options,
                                      Diagnostics* diags) {
+  const int errors_before = diags->num_errors();
+  const ModelSpec spec = AddWheelMassToBodies(user_spec, diags);  // compile_wheels.cc
   auto model = std::shared_ptr<Model>(new Model());
   Model& M = *model;
   M.name_ = spec.name;
   M.simulation_ = spec.simulation;
   M.options_ = options;
-  const int errors_before = diags->num_errors();
 
   // ---- Bodies -----------------------------------------------------------------------------
   std::map<std::string, int> body_index;
@@ -417,6 +419,7 @@ std::shared_ptr<const Model> Compile(const ModelSpec& spec, const CompileOptions
   }
 
   CompileEnvironment(spec, &M, diags);  // sensors, loads, environment (compile_environment.cc)
+  CompileWheels(spec, &M, diags);       // momentum wheels: auxiliary states (compile_wheels.cc)
 
   // ---- Initial state as the user thinks of it (CR-144020 p. II-6) ----------------------------
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(M.num_q_);
@@ -548,6 +551,7 @@ std::shared_ptr<const Model> Compile(const ModelSpec& spec, const CompileOptions
   M.initial_state_.head(M.num_q_) = q0;
   for (size_t i = 0; i < M.independent_speeds_.size(); ++i)
     M.initial_state_(M.num_q_ + static_cast<int>(i)) = u0(M.independent_speeds_[i]);
+  M.initial_state_.tail(M.num_aux_states()) = M.aux_initial_state_;
   return model;
 }
 

@@ -110,6 +110,23 @@ struct Environment {
   double mean_motion = 0.0;    ///< n = sqrt(mu / radius^3), rad/s
 };
 
+/// A compiled momentum wheel (CR-144020 section II.E.1, core/dynamics/momentum_wheels.h).
+struct MomentumWheel {
+  std::string name;
+  int sensor = -1;  ///< index into Model::sensors(); the wheel turns with that triad S
+  int body = -1;    ///< the sensor's body
+  Eigen::Vector3d axis_S = Eigen::Vector3d::UnitZ();  ///< unit spin axis {P_w} along S, II-101
+  double J_s = 0.0, J_t = 0.0;                        ///< spin and transverse inertia, kg m^2
+  bool constant_speed = false;
+  double speed0 = 0.0, angle0 = 0.0;  ///< rad/s, rad (relative to S)
+  LoadFunction torque;                ///< motor torque command, N m
+  double max_torque = 0.0, max_speed = 0.0;  ///< 0 = unlimited
+  double viscous_friction = 0.0, coulomb_friction = 0.0, coulomb_speed = 1e-3;
+  double static_imbalance = 0.0, dynamic_imbalance = 0.0;
+  /// Spin angle at y(aux_state_offset() + aux_index); the spin rate follows unless constant speed.
+  int aux_index = -1;
+};
+
 struct CompileOptions {
   /// false reproduces the report's conventional formulation (no geometric stiffening).
   bool geometric_stiffening = true;
@@ -128,7 +145,10 @@ class Model {
   int num_positions() const { return num_q_; }
   int num_speeds() const { return num_u_; }  ///< all speeds, independent and dependent
   int num_independent_speeds() const { return static_cast<int>(independent_speeds_.size()); }
-  int num_states() const { return num_q_ + num_independent_speeds(); }
+  /// y = [q (num_positions); independent speeds; auxiliary states (wheel spin angles and rates)].
+  int num_states() const { return num_q_ + num_independent_speeds() + num_aux_states(); }
+  int num_aux_states() const { return static_cast<int>(aux_state_names_.size()); }
+  int aux_state_offset() const { return num_q_ + num_independent_speeds(); }
   int num_constraints() const { return num_constraints_; }
   int max_body_size() const { return max_body_size_; }
 
@@ -156,11 +176,16 @@ class Model {
   const Sensor& sensor(int i) const { return sensors_.at(i); }
   const std::vector<AppliedLoad>& loads() const { return loads_; }
   const Environment& environment() const { return environment_; }
+  int num_wheels() const { return static_cast<int>(wheels_.size()); }
+  const std::vector<MomentumWheel>& wheels() const { return wheels_; }
+  /// Indices into wheels() of the wheels on body b.
+  const std::vector<int>& wheels_on_body(int b) const { return wheels_on_body_.at(b); }
 
  private:
   friend std::shared_ptr<const Model> Compile(const ModelSpec&, const CompileOptions&,
                                               Diagnostics*);
   friend void CompileEnvironment(const ModelSpec&, Model*, Diagnostics*);
+  friend void CompileWheels(const ModelSpec&, Model*, Diagnostics*);
   std::string name_;
   std::vector<Body> bodies_;
   std::vector<Hinge> hinges_;
@@ -173,11 +198,23 @@ class Model {
   std::vector<Sensor> sensors_;
   std::vector<AppliedLoad> loads_;
   Environment environment_;
+  std::vector<MomentumWheel> wheels_;
+  std::vector<std::vector<int>> wheels_on_body_;
+  std::vector<std::string> aux_state_names_;
+  Eigen::VectorXd aux_initial_state_;
 };
 
 /// Compiles spec.sensors, spec.loads and spec.environment into *model (whose bodies are already
 /// compiled); problems go to *diagnostics. Called by Compile().
 void CompileEnvironment(const ModelSpec& spec, Model* model, Diagnostics* diagnostics);
+
+/// Compiles spec.wheels into *model (after CompileEnvironment: wheels sit at sensors) and appends
+/// their auxiliary states. core/model/compile_wheels.cc.
+void CompileWheels(const ModelSpec& spec, Model* model, Diagnostics* diagnostics);
+
+/// The spec with every `inertia_in_body: false` wheel's mass and locked inertia added to its
+/// (rigid) body's mass properties, so that the body data hold the locked wheel (report practice).
+ModelSpec AddWheelMassToBodies(const ModelSpec& spec, Diagnostics* diagnostics);
 
 /// Checks the spec and compiles it. Returns nullptr when `diagnostics` holds errors; warnings
 /// and notes (e.g. "dependent modal rate replaced") are added either way.

@@ -229,6 +229,32 @@ struct EnvironmentSpec {
   SourceLoc loc;
 };
 
+/// A momentum wheel (CR-144020 section II.E.1, eqs. II-98 to II-111): an axisymmetric rotor at a
+/// sensor point, spinning about the l, m or n axis of the sensor triad.
+struct WheelSpec {
+  std::string name;
+  std::string sensor;                 ///< name of a sensor in `sensors`
+  int spin_axis = 2;                  ///< 0, 1, 2 = l, m, n of the sensor triad ({P_w} of II-101)
+  double spin_inertia = 0.0;          ///< J_s, kg m^2
+  double transverse_inertia = 0.0;    ///< J_T, kg m^2
+  double mass = 0.0;                  ///< kg (used only when !inertia_in_body)
+  /// True (the report's practice, p. II-98): the body's mass properties already hold the locked
+  /// wheel. False: the compiler adds mass, J_s and J_T at the sensor point (rigid bodies only).
+  bool inertia_in_body = true;
+  bool constant_speed = false;        ///< gyroscopic only: the spin rate stays at initial_speed
+  double initial_speed = 0.0;         ///< rad/s, relative to the sensor triad (theta_dot)
+  double initial_angle = 0.0;         ///< rad
+  LoadFunctionSpec torque;            ///< motor torque on the rotor about the spin axis, N m
+  double max_torque = 0.0;            ///< N m; 0 = unlimited
+  double max_speed = 0.0;             ///< rad/s; 0 = unlimited (the motor stops pushing beyond)
+  double viscous_friction = 0.0;      ///< N m s/rad
+  double coulomb_friction = 0.0;      ///< N m
+  double coulomb_speed = 1e-3;        ///< rad/s: tanh smoothing of the Coulomb friction sign
+  double static_imbalance = 0.0;      ///< kg m: rotating radial force U_s theta_dot^2
+  double dynamic_imbalance = 0.0;     ///< kg m^2: rotating transverse torque U_d theta_dot^2
+  SourceLoc loc;
+};
+
 struct ModelSpec {
   int format_version = 1;
   std::string name;
@@ -239,6 +265,7 @@ struct ModelSpec {
   std::vector<SensorSpec> sensors;
   std::vector<LoadSpec> loads;
   EnvironmentSpec environment;
+  std::vector<WheelSpec> wheels;
 };
 
 /// Names of the six hinge coordinates, in storage order.

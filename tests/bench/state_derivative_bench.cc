@@ -1,5 +1,6 @@
 // One state-derivative evaluation of an N-body revolute chain (issue: must scale linearly in N).
 // Run: build/tests/flexdyn_bench --benchmark_filter=StateDerivative
+// Results and the callgrind instruction counts: docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include "core/dynamics/state_derivative.h"
@@ -21,6 +22,12 @@ void BM_StateDerivative(benchmark::State& state) {
   dynamics::Workspace ws(*model);
   Eigen::VectorXd ydot;
   const Eigen::VectorXd y = model->initial_state();
+  // One evaluation outside the timing: the first one sizes ydot and settles the solver's path.
+  const dynamics::EvalStatus first = dynamics::CalcStateDerivative(*model, 0.1, y, &ws, &ydot);
+  if (!first.ok) {
+    state.SkipWithError(first.message.c_str());
+    return;
+  }
   for (auto _ : state) {
     dynamics::EvalStatus s = dynamics::CalcStateDerivative(*model, 0.1, y, &ws, &ydot);
     benchmark::DoNotOptimize(s);

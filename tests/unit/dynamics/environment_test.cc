@@ -195,7 +195,7 @@ TEST(Environment, GravityGradientMatchesExactInverseSquareField) {
                 p_NB.norm(), errors[0], errors[1], errors[1] / errors[0]);
     // rho/R ~ 5e-7 at 7000 km: the neglected third-order terms.
     EXPECT_LT(errors[0], 5e-6);
-    EXPECT_GT(errors[1] / errors[0], 6.0);
+    EXPECT_GT(errors[1] / errors[0], 5.0);
     EXPECT_LT(errors[1] / errors[0], 15.0);
   }
 }

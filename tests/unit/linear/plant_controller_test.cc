@@ -120,7 +120,9 @@ TEST(TypedTransferFunctions, MatchTheBlockDiagramClosedForm) {
       {TransferFunctionType::kII, "angle_s", "B", H1},
       {TransferFunctionType::kII, "rate_s", "B", H2},
       {TransferFunctionType::kIII, "B", "B", L},
+      {TransferFunctionType::kIV, "angle_s", "angle_s", [&](cd s) { return G(s) * H1(s); }},
       {TransferFunctionType::kV, "B", "angle_s", [&](cd s) { return -G(s) / (1.0 + L(s)); }},
+      {TransferFunctionType::kVI, "angle_s", "angle_s", [&](cd s) { return G(s) * H1(s) / (1.0 + L(s)); }},
       {TransferFunctionType::kVII, "B", "B", L},  // no feedback channel given: same as III
   };
   for (const Case& c : cases) {
@@ -142,6 +144,52 @@ TEST(TypedTransferFunctions, MatchTheBlockDiagramClosedForm) {
   // Type V poles are the closed-loop eigenvalues
   const TransferFunction v = CalcTransferFunction(MakeTypedTransferFunction(pc, TransferFunctionType::kV, "1", "1"));
   EXPECT_LT(test::RootSetDistance(v.poles, CalcEigenvalues(ClosedLoop(p).A)), 1e-10);
+}
+
+TEST(TypedTransferFunctions, QuasiOpenLoopTypeVIIWithOneChannelFeedingBack) {
+  // Two rigid axes coupled by a product of inertia, J theta'' = u, each with a PD law through an
+  // actuator lag: B_i' = (-B_i - Kp angle_i - Kd rate_i)/tau. Type VII B2/R_T2 with only channel 1
+  // feeding back; reference: the block diagram with u = [B1; -R], X = G u, B = H X solved at s.
+  const double J11 = 3.0, J12 = 0.8, J22 = 2.0, Kp = 1.5, Kd = 4.0, tau = 0.1;
+  Eigen::Matrix2d Jm;
+  Jm << J11, J12, J12, J22;
+  const Eigen::Matrix2d Ji = Jm.inverse();
+  // states theta1, theta2, omega1, omega2, B1, B2
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(6, 6);
+  A(0, 2) = 1;
+  A(1, 3) = 1;
+  A.block(2, 4, 2, 2) = Ji;
+  for (int i = 0; i < 2; ++i) {
+    A(4 + i, 4 + i) = -1 / tau;
+    A(4 + i, i) = -Kp / tau;
+    A(4 + i, 2 + i) = -Kd / tau;
+  }
+  StateSpace sys = MakeStateSpace(A, Eigen::MatrixXd::Zero(6, 0), Eigen::MatrixXd::Identity(6, 6).topRows(4),
+                                  Eigen::MatrixXd::Zero(4, 0));
+  sys.state_names = {"theta1", "theta2", "omega1", "omega2", "B1", "B2"};
+  sys.output_names = {"a1", "a2", "r1", "r2"};
+  PartitionSpec spec;
+  spec.plant_states = {"theta1", "theta2", "omega1", "omega2"};
+  spec.control_output_states = {"B1", "B2"};
+  spec.sensor_outputs = {"a1", "a2", "r1", "r2"};
+  spec.feedback_channels = {"B1"};
+  const PlantControllerModel pc = BuildPlantControllerModel(sys, spec);
+  EXPECT_EQ(pc.num_plant, 0);
+  EXPECT_TRUE(pc.warnings.empty());
+  const TransferFunction tf = CalcTransferFunction(MakeTypedTransferFunction(pc, TransferFunctionType::kVII, "B2", "B2"));
+  for (const cd s : {cd(0.4, 0.9), cd(-0.3, 2.5)}) {
+    const Eigen::Matrix2cd G = Ji.cast<cd>() / (s * s);                 // torques -> angles
+    const cd h = -(Kp + Kd * s) / (tau * s + 1.0);                      // angle_i -> B_i
+    // B1 = h (G u)_1, u = [B1; -R]  =>  B1 = -h G12 R / (1 - h G11)
+    const cd B1 = -h * G(0, 1) / (1.0 - h * G(0, 0));
+    const cd ref = h * (G(1, 0) * B1 - G(1, 1));                        // B2 per unit R
+    EXPECT_LT(std::abs(EvalFactors(tf, s) - ref), 1e-10 * std::abs(ref)) << s;
+  }
+  // with no feedback channel it reduces to the open loop of axis 2 alone (Type III)
+  const TransferFunction iii = CalcTransferFunction(MakeTypedTransferFunction(pc, TransferFunctionType::kIII, "B2", "B2"));
+  const cd s(0.4, 0.9);
+  const cd ref3 = (Kp + Kd * s) / (tau * s + 1.0) * Ji(1, 1) / (s * s);
+  EXPECT_LT(std::abs(EvalFactors(iii, s) - ref3), 1e-10 * std::abs(ref3));
 }
 
 TEST(TypedTransferFunctions, ParseAndErrors) {

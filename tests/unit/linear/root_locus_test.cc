@@ -44,7 +44,9 @@ TEST(RootLocus, SecondOrderClosedForm) {
     const Eigen::VectorXcd expected = test::QuadraticRoots(1.0, 2.0, k);
     EXPECT_LT(test::RootSetDistance(rl.roots.row(static_cast<Eigen::Index>(i)).transpose(), expected), 1e-6)
         << "k = " << k;
-    if (i > 0) EXPECT_GT(k, rl.gains[i - 1]);
+    if (i > 0) {
+      EXPECT_GT(k, rl.gains[i - 1]);
+    }
   }
   // reaches far beyond the breakaway (automatic range 100 R^r / |k_R| = 400)
   EXPECT_NEAR(rl.gains.back(), 400.0, 1e-9);

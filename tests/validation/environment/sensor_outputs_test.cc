@@ -21,8 +21,7 @@
 namespace flexdyn::test {
 namespace {
 
-// Disabled at the end of the session: work in progress (issue 4), failing; see the closing note.
-TEST(SensorOutputs, DISABLED_SpinningRigidBodyMatchesClosedForm) {
+TEST(SensorOutputs, SpinningRigidBodyMatchesClosedForm) {
   const io::ResultsTable r =
       SimulateSample("samples/spinning_sensor_body.yaml", "spinning_sensor_body");
   ASSERT_GT(r.num_rows(), 150);

@@ -33,13 +33,6 @@ std::vector<std::vector<double>> ReadCsv(const std::string& text, std::string* h
   return rows;
 }
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 TEST(CliLinear, LinearizeWritesMatAndJsonThatReadBackExactly) {
   const std::string mat = ScratchPath("cli_two_mass.mat");
   std::string out;

@@ -1,0 +1,1075 @@
+// Reader and writer of the model-file section `controllers:` (docs/model-format.md
+// "controllers"). The small YAML helpers mirror those of model_file_environment.cc (which keeps
+// its own in an anonymous namespace): same messages, same field paths, same unit handling.
+#include "core/io/model_file_control.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "core/io/matrix_file.h"
+#include "core/io/units.h"
+
+namespace flexdyn::io {
+namespace {
+
+using control::BlockSpec;
+using control::BlockType;
+using control::ControllerSpec;
+using control::SignalFunctionSpec;
+using control::SignalRef;
+
+constexpr Dimension kPerTime{0, 0, -1, 0};  // 1/s
+
+std::string Quote(const std::string& s) {
+  return "'" + (s.size() > 40 ? s.substr(0, 37) + "..." : s) + "'";
+}
+
+std::string ListWords(const std::vector<std::string>& words) {
+  std::string all;
+  for (const std::string& w : words) all += (all.empty() ? "" : ", ") + w;
+  return all;
+}
+
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<int> previous(b.size() + 1), current(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) previous[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    current[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j)
+      current[j] = std::min({previous[j] + 1, current[j - 1] + 1,
+                             previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(previous, current);
+  }
+  return previous[b.size()];
+}
+
+std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  int best_distance = 1 << 30;
+  for (const std::string& c : candidates) {
+    const int d = EditDistance(word, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return best_distance <= std::max(2, static_cast<int>(word.size()) / 3) ? best : "";
+}
+
+bool IsValidName(const std::string& name) {
+  if (name.empty()) return false;
+  if (!(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) return false;
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+std::string DescribeNode(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
+  if (n.IsScalar()) return Quote(n.Scalar());
+  if (n.IsSequence()) return "a list";
+  return "a map";
+}
+
+std::string FormatNumber(double x) {
+  if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
+  char buffer[64];
+  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof(buffer), x);
+  return std::string(buffer, r.ptr);
+}
+
+struct Item {
+  YAML::Node node;
+  SourceLoc loc;
+  std::string field;
+  bool IsNull() const { return !node.IsDefined() || node.IsNull(); }
+};
+
+// Keys of each block type besides name, type and input.
+const std::map<BlockType, std::vector<std::string>>& TypeKeys() {
+  static const std::vector<std::string> kPid = {"kp", "ki", "kd", "derivative_time_constant",
+                                                "limits", "anti_windup", "tracking_gain",
+                                                "integral0"};
+  static const std::vector<std::string> kSample = {"sample_period", "offset"};
+  auto join = [](std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
+  static const std::map<BlockType, std::vector<std::string>> kKeys = {
+      {BlockType::kGain, {"gain"}},
+      {BlockType::kSum, {"signs"}},
+      {BlockType::kConstant, {"value"}},
+      {BlockType::kFunction, {"function"}},
+      {BlockType::kPid, kPid},
+      {BlockType::kSaturation, {"limits"}},
+      {BlockType::kRateLimit, {"rising", "falling", "time_constant", "initial"}},
+      {BlockType::kDeadband, {"band"}},
+      {BlockType::kTransferFunction, {"numerator", "denominator"}},
+      {BlockType::kStateSpace, {"A", "B", "C", "D", "x0"}},
+      {BlockType::kDiscreteTransferFunction, join({"numerator", "denominator"}, kSample)},
+      {BlockType::kDiscreteStateSpace, join({"A", "B", "C", "D", "x0"}, kSample)},
+      {BlockType::kDiscretePid, join(kPid, kSample)},
+      {BlockType::kOnOff, join({"on_threshold", "off_threshold", "level"}, kSample)},
+      {BlockType::kPwm, join({"level", "min_on_time"}, kSample)},
+      {BlockType::kPlugin, {"library", "parameters"}},
+  };
+  return kKeys;
+}
+
+const std::map<BlockType, std::vector<std::string>>& RequiredKeys() {
+  static const std::map<BlockType, std::vector<std::string>> kKeys = {
+      {BlockType::kGain, {"gain"}},
+      {BlockType::kConstant, {"value"}},
+      {BlockType::kFunction, {"function"}},
+      {BlockType::kRateLimit, {"rising"}},
+      {BlockType::kDeadband, {"band"}},
+      {BlockType::kSaturation, {"limits"}},
+      {BlockType::kTransferFunction, {"numerator", "denominator"}},
+      {BlockType::kStateSpace, {"A", "B", "C"}},
+      {BlockType::kDiscreteTransferFunction, {"numerator", "denominator", "sample_period"}},
+      {BlockType::kDiscreteStateSpace, {"A", "B", "C", "sample_period"}},
+      {BlockType::kDiscretePid, {"sample_period"}},
+      {BlockType::kOnOff, {"on_threshold"}},
+      {BlockType::kPwm, {"sample_period", "level"}},
+      {BlockType::kPlugin, {"library"}},
+  };
+  return kKeys;
+}
+
+class ControllerReader {
+ public:
+  ControllerReader(const std::string& file, Diagnostics* diagnostics)
+      : file_(file), diags_(diagnostics) {}
+
+  void ReadControllers(const Item& item, std::vector<ControllerSpec>* out);
+
+ private:
+  using Fields = std::map<std::string, Item>;
+
+  SourceLoc Loc(const YAML::Node& node) const {
+    const YAML::Mark mark = node.Mark();
+    if (mark.is_null() || mark.line < 0) return SourceLoc{file_, 0, 0};
+    return SourceLoc{file_, mark.line + 1, mark.column + 1};
+  }
+  Item Child(const YAML::Node& node, const std::string& field) const {
+    return Item{node, Loc(node), field};
+  }
+  void Error(const Item& item, const std::string& message, const std::string& hint = "") {
+    diags_->Error(item.loc, item.field, message, hint);
+  }
+
+  bool MapEntries(const Item& item, const std::vector<std::string>& allowed,
+                  const std::string& what, Fields* fields,
+                  std::vector<std::string>* order = nullptr) {
+    fields->clear();
+    if (item.IsNull()) return true;
+    if (!item.node.IsMap()) {
+      Error(item, "expected " + what + ", got " + DescribeNode(item.node),
+            "write it as 'key: value' lines indented below, or {key: value, ...}");
+      return false;
+    }
+    for (auto it = item.node.begin(); it != item.node.end(); ++it) {
+      const YAML::Node key = it->first;
+      const SourceLoc key_loc = Loc(key);
+      if (!key.IsScalar()) {
+        diags_->Error(key_loc, item.field, "map keys must be plain words, got " + DescribeNode(key));
+        continue;
+      }
+      const std::string name = key.Scalar();
+      const std::string field = item.field.empty() ? name : item.field + "." + name;
+      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+        const std::string guess = ClosestMatch(name, allowed);
+        diags_->Error(key_loc, field, "unknown key " + Quote(name) + " in " + what,
+                      guess.empty() ? "allowed keys: " + ListWords(allowed)
+                                    : "did you mean '" + guess + "'?");
+        continue;
+      }
+      if (fields->count(name)) {
+        diags_->Error(key_loc, field,
+                      "duplicate key " + Quote(name) + " (first given at line " +
+                          std::to_string((*fields)[name].loc.line) + ")",
+                      "give each key once");
+        continue;
+      }
+      const YAML::Node value = it->second;
+      (*fields)[name] = Item{value, value.IsScalar() ? Loc(value) : key_loc, field};
+      if (order != nullptr) order->push_back(name);
+    }
+    return true;
+  }
+  static const Item* Find(const Fields& f, const std::string& key) {
+    auto it = f.find(key);
+    return it == f.end() ? nullptr : &it->second;
+  }
+
+  bool ExpectScalar(const Item& item, const std::string& expected) {
+    if (item.IsNull()) {
+      Error(item, "value missing: expected " + expected, "write the value after the ':'");
+      return false;
+    }
+    if (!item.node.IsScalar()) {
+      Error(item, "expected " + expected + ", got " + DescribeNode(item.node));
+      return false;
+    }
+    return true;
+  }
+  bool Quantity(const Item& item, const Dimension& dimension, double* value) {
+    if (!ExpectScalar(item, DescribeDimension(dimension))) return false;
+    std::string error, hint;
+    if (!ParseQuantity(item.node.Scalar(), dimension, value, &error, &hint)) {
+      Error(item, error, hint);
+      return false;
+    }
+    return true;
+  }
+  // A signal-valued number: plain (SI) or "<number> <unit>" of any dimension (control signals
+  // carry whatever unit they measure). With allow_inf, "inf", "-inf", ".inf", "-.inf" too.
+  bool Any(const Item& item, double* value, bool allow_inf = false) {
+    if (!ExpectScalar(item, "a number")) return false;
+    const std::string s = item.node.Scalar();
+    if (allow_inf) {
+      if (s == "inf" || s == "+inf" || s == ".inf" || s == "+.inf" || s == ".Inf") {
+        *value = control::kInfinity;
+        return true;
+      }
+      if (s == "-inf" || s == "-.inf" || s == "-.Inf") {
+        *value = -control::kInfinity;
+        return true;
+      }
+    }
+    if (ParseNumber(s, value)) return true;
+    const size_t first = s.find_first_not_of(' ');
+    const size_t space = s.find(' ', first == std::string::npos ? 0 : first);
+    double number = 0.0, scale = 1.0;
+    Dimension dimension;
+    std::string error;
+    if (space != std::string::npos && ParseNumber(s.substr(0, space), &number)) {
+      if (ParseUnit(s.substr(space + 1), &scale, &dimension, &error)) {
+        *value = number * scale;
+        return true;
+      }
+      Error(item, error, "write a plain number (SI) or '<number> <unit>'");
+      return false;
+    }
+    Error(item, "expected a number, got " + Quote(s),
+          allow_inf ? "write a number, '<number> <unit>' or -inf/inf" : "write a number or '<number> <unit>'");
+    return false;
+  }
+  bool Integer(const Item& item, int* value) {
+    if (!ExpectScalar(item, "an integer")) return false;
+    const std::string& s = item.node.Scalar();
+    const char* first = s.data();
+    const char* last = first + s.size();
+    if (first < last && *first == '+') ++first;
+    int v = 0;
+    const std::from_chars_result r = std::from_chars(first, last, v);
+    if (first == last || r.ec != std::errc() || r.ptr != last) {
+      Error(item, "expected an integer, got " + Quote(s), "write a whole number such as 3");
+      return false;
+    }
+    *value = v;
+    return true;
+  }
+  bool Choice(const Item& item, const std::vector<std::string>& choices, std::string* value) {
+    if (!ExpectScalar(item, "one of " + ListWords(choices))) return false;
+    const std::string s = item.node.Scalar();
+    if (std::find(choices.begin(), choices.end(), s) != choices.end()) {
+      *value = s;
+      return true;
+    }
+    const std::string guess = ClosestMatch(s, choices);
+    Error(item, "unknown value " + Quote(s) + "; expected one of " + ListWords(choices),
+          guess.empty() ? "" : "did you mean '" + guess + "'?");
+    return false;
+  }
+  bool Name(const Item& item, const std::string& what, std::string* value) {
+    if (!ExpectScalar(item, "a name")) return false;
+    *value = item.node.Scalar();
+    if (!IsValidName(*value)) {
+      Error(item, what + " name " + Quote(*value) + " is not a valid name",
+            "use letters, digits, '_' and '-', starting with a letter or '_'");
+      return false;
+    }
+    return true;
+  }
+  // A list of numbers (any unit); a scalar counts as a list of one when allow_scalar.
+  bool NumberList(const Item& item, bool allow_scalar, std::vector<double>* values,
+                  bool allow_inf = false) {
+    values->clear();
+    if (allow_scalar && item.node.IsScalar()) {
+      double v = 0.0;
+      if (!Any(item, &v, allow_inf)) return false;
+      values->push_back(v);
+      return true;
+    }
+    if (item.IsNull() || !item.node.IsSequence()) {
+      Error(item, "expected a list of numbers, got " + DescribeNode(item.node), "write [a, b, ...]");
+      return false;
+    }
+    bool ok = true;
+    for (size_t i = 0; i < item.node.size(); ++i) {
+      double v = 0.0;
+      ok = Any(Child(item.node[i], item.field + "[" + std::to_string(i) + "]"), &v, allow_inf) && ok;
+      values->push_back(v);
+    }
+    return ok;
+  }
+  bool Limits(const Item& item, double* lower, double* upper) {
+    std::vector<double> v;
+    if (!NumberList(item, false, &v, true)) return false;
+    if (v.size() != 2) {
+      Error(item, "expected [lower, upper], got " + std::to_string(v.size()) + " values",
+            "write [-0.1, 0.1]; use -inf or inf for no limit");
+      return false;
+    }
+    *lower = v[0];
+    *upper = v[1];
+    return true;
+  }
+  // A matrix inline ([[..], ..]; a scalar is 1 x 1) or from {file: path}.
+  bool Matrix(const Item& item, Eigen::MatrixXd* value) {
+    if (item.node.IsScalar()) {
+      double v = 0.0;
+      if (!Any(item, &v)) return false;
+      *value = Eigen::MatrixXd::Constant(1, 1, v);
+      return true;
+    }
+    if (item.node.IsMap()) {
+      Fields f;
+      if (!MapEntries(item, {"file"}, "a side-file reference {file: path}", &f)) return false;
+      const Item* file = Find(f, "file");
+      if (file == nullptr) {
+        Error(item, "side-file reference has no 'file' key", "write {file: name.csv}");
+        return false;
+      }
+      if (!ExpectScalar(*file, "a file name")) return false;
+      const int before = diags_->num_errors();
+      Eigen::MatrixXd m = ReadMatrixFile(file->node.Scalar(), diags_, file->loc, item.field);
+      if (diags_->num_errors() != before) return false;
+      *value = m;
+      return true;
+    }
+    if (item.IsNull() || !item.node.IsSequence()) {
+      Error(item, "expected a matrix (a list of rows) or {file: path}, got " + DescribeNode(item.node));
+      return false;
+    }
+    const size_t r = item.node.size();
+    const size_t c = r > 0 && item.node[0].IsSequence() ? item.node[0].size() : 0;
+    Eigen::MatrixXd m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
+    bool ok = true;
+    for (size_t i = 0; i < r; ++i) {
+      const Item row = Child(item.node[i], item.field + "[" + std::to_string(i) + "]");
+      if (!row.node.IsSequence() || row.node.size() != c) {
+        Error(row, "expected a matrix row of " + std::to_string(c) + " numbers, got " +
+                       DescribeNode(row.node),
+              "a matrix is a list of rows of equal length: [[a, b], [c, d]]");
+        ok = false;
+        continue;
+      }
+      for (size_t j = 0; j < c; ++j)
+        ok = Any(Child(row.node[j], row.field + "[" + std::to_string(j) + "]"),
+                 &m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j))) && ok;
+    }
+    if (ok) *value = m;
+    return ok;
+  }
+  bool Ref(const Item& item, SignalRef* ref) {
+    if (!ExpectScalar(item, "a signal or block name")) return false;
+    ref->name = item.node.Scalar();
+    ref->loc = item.loc;
+    if (ref->name.empty()) {
+      Error(item, "empty signal name");
+      return false;
+    }
+    return true;
+  }
+
+  void ReadController(const Item& item, ControllerSpec* controller);
+  void ReadBlock(const Item& item, BlockSpec* block);
+  void ReadInputs(const Item& item, bool plugin, BlockSpec* block);
+  void ReadFunction(const Item& item, SignalFunctionSpec* function);
+  void ReadRoles(const Item& item, control::ControllerRolesSpec* roles);
+
+  std::string file_;
+  Diagnostics* diags_;
+};
+
+void ControllerReader::ReadControllers(const Item& item, std::vector<ControllerSpec>* out) {
+  if (item.IsNull()) return;
+  if (!item.node.IsSequence()) {
+    Error(item, "expected a list of controllers, got " + DescribeNode(item.node),
+          "write each controller as an item '- name: ...'");
+    return;
+  }
+  std::map<std::string, int> lines;
+  for (size_t i = 0; i < item.node.size(); ++i) {
+    ControllerSpec c;
+    ReadController(Child(item.node[i], "controllers[" + std::to_string(i) + "]"), &c);
+    if (!c.name.empty()) {
+      if (lines.count(c.name))
+        diags_->Error(c.loc, "controllers[" + c.name + "]",
+                      "duplicate controller name " + Quote(c.name) + " (first at line " +
+                          std::to_string(lines[c.name]) + ")", "give each controller its own name");
+      else
+        lines[c.name] = c.loc.line;
+    }
+    out->push_back(std::move(c));
+  }
+}
+
+void ControllerReader::ReadController(const Item& raw, ControllerSpec* c) {
+  Item item = raw;
+  c->loc = item.loc;
+  if (!item.node.IsMap()) {
+    Error(item, "expected a controller (a map with name, blocks, outputs), got " + DescribeNode(item.node));
+    return;
+  }
+  const YAML::Node name_node = item.node["name"];
+  if (name_node.IsDefined() && name_node.IsScalar() && IsValidName(name_node.Scalar()))
+    item.field = "controllers[" + name_node.Scalar() + "]";
+  Fields f;
+  if (!MapEntries(item, {"name", "blocks", "outputs", "roles"}, "a controller", &f)) return;
+  if (const Item* n = Find(f, "name")) Name(*n, "controller", &c->name);
+  else Error(item, "controller has no name", "add 'name: attitude'");
+  if (const Item* blocks = Find(f, "blocks")) {
+    if (!blocks->node.IsSequence()) {
+      Error(*blocks, "expected a list of blocks, got " + DescribeNode(blocks->node),
+            "write each block as an item '- {name: ..., type: ..., input: ...}'");
+    } else {
+      std::map<std::string, int> lines;
+      for (size_t i = 0; i < blocks->node.size(); ++i) {
+        BlockSpec b;
+        ReadBlock(Child(blocks->node[i], item.field + ".blocks[" + std::to_string(i) + "]"), &b);
+        if (!b.name.empty()) {
+          if (lines.count(b.name))
+            diags_->Error(b.loc, item.field + ".blocks[" + b.name + "]",
+                          "duplicate block name " + Quote(b.name) + " (first at line " +
+                              std::to_string(lines[b.name]) + ")", "give each block its own name");
+          else
+            lines[b.name] = b.loc.line;
+        }
+        c->blocks.push_back(std::move(b));
+      }
+    }
+  }
+  if (const Item* outputs = Find(f, "outputs")) {
+    Fields of;
+    std::vector<std::string> order;
+    if (MapEntries(*outputs, {}, "the outputs map (command: source)", &of, &order)) {
+      for (const std::string& command : order) {
+        const Item& value = of[command];
+        control::CommandOutputSpec out;
+        out.command = command;
+        out.loc = value.loc;
+        for (auto it = outputs->node.begin(); it != outputs->node.end(); ++it)
+          if (it->first.IsScalar() && it->first.Scalar() == command) out.loc = Loc(it->first);
+        if (Ref(value, &out.source)) c->outputs.push_back(out);
+      }
+    }
+  }
+  if (const Item* roles = Find(f, "roles")) ReadRoles(*roles, &c->roles);
+}
+
+void ControllerReader::ReadRoles(const Item& item, control::ControllerRolesSpec* roles) {
+  roles->declared = true;
+  roles->loc = item.loc;
+  Fields f;
+  if (!MapEntries(item, {"sensor_signals", "control_outputs", "plant_inputs", "sensor_noise"},
+                  "roles", &f))
+    return;
+  auto names = [&](const char* key, std::vector<std::string>* out) {
+    const Item* list = Find(f, key);
+    if (list == nullptr) return;
+    if (list->node.IsScalar()) {
+      out->push_back(list->node.Scalar());
+      return;
+    }
+    if (!list->node.IsSequence()) {
+      Error(*list, "expected a list of names, got " + DescribeNode(list->node));
+      return;
+    }
+    for (size_t i = 0; i < list->node.size(); ++i) {
+      const Item e = Child(list->node[i], list->field + "[" + std::to_string(i) + "]");
+      if (ExpectScalar(e, "a name")) out->push_back(e.node.Scalar());
+    }
+  };
+  names("sensor_signals", &roles->sensor_signals);
+  names("control_outputs", &roles->control_outputs);
+  names("plant_inputs", &roles->plant_inputs);
+  names("sensor_noise", &roles->sensor_noise);
+}
+
+void ControllerReader::ReadInputs(const Item& item, bool plugin, BlockSpec* b) {
+  b->field_locs["input"] = item.loc;
+  if (item.node.IsMap()) {
+    if (!plugin) {
+      Error(item, "a map of inputs is only for plugin blocks", "write 'input: name' or 'input: [a, b]'");
+      return;
+    }
+    Fields f;
+    std::vector<std::string> order;
+    if (!MapEntries(item, {}, "the plugin inputs (port: signal)", &f, &order)) return;
+    for (const std::string& port : order) {
+      SignalRef r;
+      if (Ref(f[port], &r)) {
+        r.port = port;
+        b->inputs.push_back(r);
+      }
+    }
+    return;
+  }
+  if (plugin) {
+    Error(item, "plugin inputs are a map {port: signal}", "write 'input: {q_w: sensor.st.q_w, ...}'");
+    return;
+  }
+  if (item.node.IsSequence()) {
+    for (size_t i = 0; i < item.node.size(); ++i) {
+      SignalRef r;
+      if (Ref(Child(item.node[i], item.field + "[" + std::to_string(i) + "]"), &r))
+        b->inputs.push_back(r);
+    }
+    return;
+  }
+  SignalRef r;
+  if (Ref(item, &r)) b->inputs.push_back(r);
+}
+
+void ControllerReader::ReadFunction(const Item& item, SignalFunctionSpec* function) {
+  using Kind = SignalFunctionSpec::Kind;
+  if (item.node.IsScalar()) {
+    function->kind = Kind::kConstant;
+    Any(item, &function->value);
+    return;
+  }
+  const std::vector<std::string> all = {"type",   "value",  "time",     "before", "after",
+                                        "amplitude", "start", "width",  "period", "count",
+                                        "value0", "rate",   "coefficients", "offset",
+                                        "frequency", "phase", "table"};
+  Fields f;
+  if (!MapEntries(item, all, "a time function", &f)) return;
+  const Item* type = Find(f, "type");
+  if (type == nullptr) {
+    Error(item, "time function has no type",
+          "add 'type:' constant, step, pulse_train, ramp, polynomial, sinusoid or table");
+    return;
+  }
+  std::string kind;
+  if (!Choice(*type, {"constant", "step", "pulse_train", "ramp", "polynomial", "sinusoid", "table"}, &kind))
+    return;
+  std::vector<std::string> keys;
+  if (kind == "constant") keys = {"value"};
+  else if (kind == "step") keys = {"time", "before", "after"};
+  else if (kind == "pulse_train") keys = {"amplitude", "start", "width", "period", "count"};
+  else if (kind == "ramp") keys = {"value0", "rate"};
+  else if (kind == "polynomial") keys = {"coefficients"};
+  else if (kind == "sinusoid") keys = {"offset", "amplitude", "frequency", "phase"};
+  else keys = {"table"};
+  for (const auto& [key, value] : f) {
+    if (key == "type" || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+    Error(value, "key '" + key + "' is not used by function type " + kind, "keys of " + kind + ": " + ListWords(keys));
+  }
+  auto any = [&](const char* key, double* v) {
+    if (const Item* i = Find(f, key)) Any(*i, v);
+  };
+  auto time = [&](const char* key, double* v) {
+    if (const Item* i = Find(f, key)) Quantity(*i, kTime, v);
+  };
+  auto require = [&](const char* key) {
+    if (Find(f, key) == nullptr) Error(item, "function type " + kind + " needs '" + key + "'");
+  };
+  if (kind == "constant") {
+    function->kind = Kind::kConstant;
+    require("value");
+    any("value", &function->value);
+  } else if (kind == "step") {
+    function->kind = Kind::kStep;
+    require("after");
+    time("time", &function->time);
+    any("before", &function->before);
+    any("after", &function->after);
+  } else if (kind == "pulse_train") {
+    function->kind = Kind::kPulseTrain;
+    require("amplitude");
+    require("width");
+    any("amplitude", &function->amplitude);
+    time("start", &function->start);
+    time("width", &function->width);
+    time("period", &function->period);
+    if (const Item* c = Find(f, "count")) Integer(*c, &function->count);
+    if (!(function->width > 0.0) && Find(f, "width")) Error(*Find(f, "width"), "pulse width must be positive");
+  } else if (kind == "ramp") {
+    function->kind = Kind::kRamp;
+    any("value0", &function->value0);
+    any("rate", &function->rate);
+  } else if (kind == "polynomial") {
+    function->kind = Kind::kPolynomial;
+    require("coefficients");
+    if (const Item* c = Find(f, "coefficients")) NumberList(*c, false, &function->coefficients);
+  } else if (kind == "sinusoid") {
+    function->kind = Kind::kSinusoid;
+    require("amplitude");
+    require("frequency");
+    any("offset", &function->offset);
+    any("amplitude", &function->amplitude);
+    if (const Item* i = Find(f, "frequency")) Quantity(*i, kAngularRate, &function->frequency);
+    if (const Item* i = Find(f, "phase")) Quantity(*i, kAngle, &function->phase);
+  } else {
+    function->kind = Kind::kTable;
+    require("table");
+    if (const Item* t = Find(f, "table")) {
+      Eigen::MatrixXd m;
+      if (!Matrix(*t, &m)) return;
+      if (m.cols() != 2 || m.rows() < 2) {
+        Error(*t, "a table is [[t0, v0], [t1, v1], ...] with at least 2 rows (got " +
+                      std::to_string(m.rows()) + " x " + std::to_string(m.cols()) + ")");
+        return;
+      }
+      for (Eigen::Index i = 1; i < m.rows(); ++i)
+        if (!(m(i, 0) > m(i - 1, 0))) {
+          Error(*t, "table times must increase strictly");
+          return;
+        }
+      function->table_time.assign(m.col(0).data(), m.col(0).data() + m.rows());
+      function->table_value.assign(m.col(1).data(), m.col(1).data() + m.rows());
+    }
+  }
+}
+
+void ControllerReader::ReadBlock(const Item& raw, BlockSpec* b) {
+  Item item = raw;
+  b->loc = item.loc;
+  if (!item.node.IsMap()) {
+    Error(item, "expected a block (a map with name, type, input, ...), got " + DescribeNode(item.node));
+    return;
+  }
+  const YAML::Node name_node = item.node["name"];
+  const std::string parent = item.field.substr(0, item.field.rfind(".blocks["));
+  if (name_node.IsDefined() && name_node.IsScalar() && IsValidName(name_node.Scalar()))
+    item.field = parent + ".blocks[" + name_node.Scalar() + "]";
+  std::vector<std::string> allowed = {"name", "type", "input"};
+  std::set<std::string> every;
+  for (const auto& [type, keys] : TypeKeys()) every.insert(keys.begin(), keys.end());
+  allowed.insert(allowed.end(), every.begin(), every.end());
+  Fields f;
+  if (!MapEntries(item, allowed, "a block", &f)) return;
+  for (const auto& [key, value] : f) b->field_locs[key] = value.loc;
+  if (const Item* n = Find(f, "name")) Name(*n, "block", &b->name);
+  else Error(item, "block has no name", "add 'name: ...'");
+  const Item* type = Find(f, "type");
+  if (type == nullptr) {
+    Error(item, "block has no type", "add 'type:' " + ListWords(control::BlockTypeNames()));
+    return;
+  }
+  std::string kind;
+  if (!Choice(*type, control::BlockTypeNames(), &kind)) return;
+  const auto& names = control::BlockTypeNames();
+  b->type = static_cast<BlockType>(std::find(names.begin(), names.end(), kind) - names.begin());
+  const std::vector<std::string>& keys = TypeKeys().at(b->type);
+  for (const auto& [key, value] : f) {
+    if (key == "name" || key == "type" || key == "input") continue;
+    if (std::find(keys.begin(), keys.end(), key) == keys.end())
+      Error(value, "key '" + key + "' is not used by block type " + kind,
+            "keys of " + kind + ": " + ListWords(keys));
+  }
+  auto required = RequiredKeys().find(b->type);
+  if (required != RequiredKeys().end())
+    for (const std::string& key : required->second)
+      if (Find(f, key) == nullptr) Error(item, "block type " + kind + " needs '" + key + "'");
+  if (const Item* in = Find(f, "input")) ReadInputs(*in, b->type == BlockType::kPlugin, b);
+
+  auto any = [&](const char* key, double* v, bool allow_inf = false) {
+    if (const Item* i = Find(f, key)) Any(*i, v, allow_inf);
+  };
+  auto quantity = [&](const char* key, const Dimension& d, double* v) {
+    if (const Item* i = Find(f, key)) Quantity(*i, d, v);
+  };
+  auto matrix = [&](const char* key, Eigen::MatrixXd* m) {
+    if (const Item* i = Find(f, key)) Matrix(*i, m);
+  };
+  auto vector = [&](const char* key, Eigen::VectorXd* v) {
+    if (const Item* i = Find(f, key)) {
+      std::vector<double> values;
+      if (NumberList(*i, true, &values))
+        *v = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+    }
+  };
+  switch (b->type) {
+    case BlockType::kGain: matrix("gain", &b->gain); break;
+    case BlockType::kSum:
+      if (const Item* s = Find(f, "signs")) {
+        if (s->node.IsScalar() && !s->node.Scalar().empty() &&
+            s->node.Scalar().find_first_not_of("+-") == std::string::npos) {
+          for (char c : s->node.Scalar()) b->signs.push_back(c == '+' ? 1.0 : -1.0);
+        } else {
+          NumberList(*s, false, &b->signs);
+        }
+      }
+      break;
+    case BlockType::kConstant: vector("value", &b->value); break;
+    case BlockType::kFunction:
+      if (const Item* fn = Find(f, "function")) ReadFunction(*fn, &b->function);
+      break;
+    case BlockType::kPid:
+    case BlockType::kDiscretePid: {
+      any("kp", &b->pid.kp);
+      any("ki", &b->pid.ki);
+      any("kd", &b->pid.kd);
+      quantity("derivative_time_constant", kTime, &b->pid.derivative_time_constant);
+      if (const Item* l = Find(f, "limits")) Limits(*l, &b->pid.output_min, &b->pid.output_max);
+      if (const Item* a = Find(f, "anti_windup")) {
+        std::string mode;
+        if (Choice(*a, {"none", "clamp", "back_calculation"}, &mode))
+          b->pid.anti_windup = mode == "none" ? control::AntiWindup::kNone
+                               : mode == "clamp" ? control::AntiWindup::kClamp
+                                                 : control::AntiWindup::kBackCalculation;
+      }
+      quantity("tracking_gain", kPerTime, &b->pid.tracking_gain);
+      any("integral0", &b->pid.integral0);
+      break;
+    }
+    case BlockType::kSaturation:
+      if (const Item* l = Find(f, "limits")) Limits(*l, &b->lower, &b->upper);
+      break;
+    case BlockType::kDeadband:
+      if (const Item* l = Find(f, "band")) Limits(*l, &b->lower, &b->upper);
+      break;
+    case BlockType::kRateLimit:
+      any("rising", &b->rising_rate, true);
+      b->falling_rate = b->rising_rate;
+      any("falling", &b->falling_rate, true);
+      quantity("time_constant", kTime, &b->time_constant);
+      any("initial", &b->initial_output);
+      break;
+    case BlockType::kTransferFunction:
+    case BlockType::kDiscreteTransferFunction:
+      if (const Item* n = Find(f, "numerator")) NumberList(*n, true, &b->numerator);
+      if (const Item* d = Find(f, "denominator")) NumberList(*d, true, &b->denominator);
+      break;
+    case BlockType::kStateSpace:
+    case BlockType::kDiscreteStateSpace:
+      matrix("A", &b->A);
+      matrix("B", &b->B);
+      matrix("C", &b->C);
+      matrix("D", &b->D);
+      vector("x0", &b->x0);
+      break;
+    case BlockType::kOnOff:
+      any("on_threshold", &b->on_threshold);
+      any("off_threshold", &b->off_threshold);
+      any("level", &b->level);
+      break;
+    case BlockType::kPwm:
+      any("level", &b->level);
+      quantity("min_on_time", kTime, &b->min_on_time);
+      break;
+    case BlockType::kPlugin: {
+      if (const Item* l = Find(f, "library"))
+        if (ExpectScalar(*l, "a shared-library path")) b->library = l->node.Scalar();
+      if (const Item* p = Find(f, "parameters")) {
+        Fields pf;
+        std::vector<std::string> order;
+        if (MapEntries(*p, {}, "plugin parameters (name: value)", &pf, &order))
+          for (const std::string& key : order) {
+            double v = 0.0;
+            if (Any(pf[key], &v)) b->parameters.emplace_back(key, v);
+          }
+      }
+      break;
+    }
+  }
+  quantity("sample_period", kTime, &b->sample_period);
+  quantity("offset", kTime, &b->sample_offset);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writer
+
+void EmitList(YAML::Emitter& out, const std::vector<double>& v) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (double x : v) out << FormatNumber(x);
+  out << YAML::EndSeq;
+}
+
+void EmitMatrix(YAML::Emitter& out, const Eigen::MatrixXd& m) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out << FormatNumber(m(i, j));
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndSeq;
+}
+
+void EmitNumber(YAML::Emitter& out, const char* key, double x) {
+  out << YAML::Key << key << YAML::Value << FormatNumber(x);
+}
+
+void EmitFunction(YAML::Emitter& out, const SignalFunctionSpec& f) {
+  using Kind = SignalFunctionSpec::Kind;
+  if (f.kind == Kind::kConstant) {
+    out << FormatNumber(f.value);
+    return;
+  }
+  out << YAML::Flow << YAML::BeginMap;
+  switch (f.kind) {
+    case Kind::kConstant: break;
+    case Kind::kStep:
+      out << YAML::Key << "type" << YAML::Value << "step";
+      EmitNumber(out, "time", f.time);
+      EmitNumber(out, "before", f.before);
+      EmitNumber(out, "after", f.after);
+      break;
+    case Kind::kPulseTrain:
+      out << YAML::Key << "type" << YAML::Value << "pulse_train";
+      EmitNumber(out, "amplitude", f.amplitude);
+      EmitNumber(out, "start", f.start);
+      EmitNumber(out, "width", f.width);
+      EmitNumber(out, "period", f.period);
+      out << YAML::Key << "count" << YAML::Value << f.count;
+      break;
+    case Kind::kRamp:
+      out << YAML::Key << "type" << YAML::Value << "ramp";
+      EmitNumber(out, "value0", f.value0);
+      EmitNumber(out, "rate", f.rate);
+      break;
+    case Kind::kPolynomial:
+      out << YAML::Key << "type" << YAML::Value << "polynomial";
+      out << YAML::Key << "coefficients" << YAML::Value;
+      EmitList(out, f.coefficients);
+      break;
+    case Kind::kSinusoid:
+      out << YAML::Key << "type" << YAML::Value << "sinusoid";
+      EmitNumber(out, "offset", f.offset);
+      EmitNumber(out, "amplitude", f.amplitude);
+      EmitNumber(out, "frequency", f.frequency);
+      EmitNumber(out, "phase", f.phase);
+      break;
+    case Kind::kTable: {
+      out << YAML::Key << "type" << YAML::Value << "table";
+      out << YAML::Key << "table" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (size_t i = 0; i < f.table_time.size() && i < f.table_value.size(); ++i)
+        out << YAML::Flow << YAML::BeginSeq << FormatNumber(f.table_time[i])
+            << FormatNumber(f.table_value[i]) << YAML::EndSeq;
+      out << YAML::EndSeq;
+      break;
+    }
+  }
+  out << YAML::EndMap;
+}
+
+void EmitPid(YAML::Emitter& out, const control::PidSpec& p) {
+  EmitNumber(out, "kp", p.kp);
+  EmitNumber(out, "ki", p.ki);
+  EmitNumber(out, "kd", p.kd);
+  EmitNumber(out, "derivative_time_constant", p.derivative_time_constant);
+  out << YAML::Key << "limits" << YAML::Value;
+  EmitList(out, {p.output_min, p.output_max});
+  out << YAML::Key << "anti_windup" << YAML::Value
+      << (p.anti_windup == control::AntiWindup::kNone    ? "none"
+          : p.anti_windup == control::AntiWindup::kClamp ? "clamp"
+                                                         : "back_calculation");
+  if (p.tracking_gain >= 0.0) EmitNumber(out, "tracking_gain", p.tracking_gain);
+  EmitNumber(out, "integral0", p.integral0);
+}
+
+void EmitBlock(YAML::Emitter& out, const BlockSpec& b) {
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << b.name;
+  out << YAML::Key << "type" << YAML::Value << control::BlockTypeName(b.type);
+  if (!b.inputs.empty()) {
+    out << YAML::Key << "input" << YAML::Value;
+    if (b.type == BlockType::kPlugin) {
+      out << YAML::BeginMap;
+      for (const SignalRef& r : b.inputs) out << YAML::Key << r.port << YAML::Value << r.name;
+      out << YAML::EndMap;
+    } else if (b.inputs.size() == 1) {
+      out << b.inputs[0].name;
+    } else {
+      out << YAML::Flow << YAML::BeginSeq;
+      for (const SignalRef& r : b.inputs) out << r.name;
+      out << YAML::EndSeq;
+    }
+  }
+  const bool sampled = b.type == BlockType::kDiscreteTransferFunction ||
+                       b.type == BlockType::kDiscreteStateSpace ||
+                       b.type == BlockType::kDiscretePid || b.type == BlockType::kPwm ||
+                       (b.type == BlockType::kOnOff && b.sample_period != 0.0);
+  switch (b.type) {
+    case BlockType::kGain:
+      out << YAML::Key << "gain" << YAML::Value;
+      if (b.gain.rows() == 1 && b.gain.cols() == 1) out << FormatNumber(b.gain(0, 0));
+      else EmitMatrix(out, b.gain);
+      break;
+    case BlockType::kSum:
+      if (!b.signs.empty()) {
+        bool unit = true;
+        std::string text;
+        for (double s : b.signs) {
+          unit = unit && (s == 1.0 || s == -1.0);
+          text += s > 0 ? '+' : '-';
+        }
+        out << YAML::Key << "signs" << YAML::Value;
+        if (unit) out << YAML::DoubleQuoted << text;
+        else EmitList(out, b.signs);
+      }
+      break;
+    case BlockType::kConstant:
+      out << YAML::Key << "value" << YAML::Value;
+      if (b.value.size() == 1) out << FormatNumber(b.value(0));
+      else EmitList(out, std::vector<double>(b.value.data(), b.value.data() + b.value.size()));
+      break;
+    case BlockType::kFunction:
+      out << YAML::Key << "function" << YAML::Value;
+      EmitFunction(out, b.function);
+      break;
+    case BlockType::kPid:
+    case BlockType::kDiscretePid:
+      EmitPid(out, b.pid);
+      break;
+    case BlockType::kSaturation:
+    case BlockType::kDeadband:
+      out << YAML::Key << (b.type == BlockType::kSaturation ? "limits" : "band") << YAML::Value;
+      EmitList(out, {b.lower, b.upper});
+      break;
+    case BlockType::kRateLimit:
+      EmitNumber(out, "rising", b.rising_rate);
+      EmitNumber(out, "falling", b.falling_rate);
+      EmitNumber(out, "time_constant", b.time_constant);
+      EmitNumber(out, "initial", b.initial_output);
+      break;
+    case BlockType::kTransferFunction:
+    case BlockType::kDiscreteTransferFunction:
+      out << YAML::Key << "numerator" << YAML::Value;
+      EmitList(out, b.numerator);
+      out << YAML::Key << "denominator" << YAML::Value;
+      EmitList(out, b.denominator);
+      break;
+    case BlockType::kStateSpace:
+    case BlockType::kDiscreteStateSpace:
+      out << YAML::Key << "A" << YAML::Value;
+      EmitMatrix(out, b.A);
+      out << YAML::Key << "B" << YAML::Value;
+      EmitMatrix(out, b.B);
+      out << YAML::Key << "C" << YAML::Value;
+      EmitMatrix(out, b.C);
+      if (b.D.size() > 0) {
+        out << YAML::Key << "D" << YAML::Value;
+        EmitMatrix(out, b.D);
+      }
+      if (b.x0.size() > 0) {
+        out << YAML::Key << "x0" << YAML::Value;
+        EmitList(out, std::vector<double>(b.x0.data(), b.x0.data() + b.x0.size()));
+      }
+      break;
+    case BlockType::kOnOff:
+      EmitNumber(out, "on_threshold", b.on_threshold);
+      if (b.off_threshold >= 0.0) EmitNumber(out, "off_threshold", b.off_threshold);
+      EmitNumber(out, "level", b.level);
+      break;
+    case BlockType::kPwm:
+      EmitNumber(out, "level", b.level);
+      EmitNumber(out, "min_on_time", b.min_on_time);
+      break;
+    case BlockType::kPlugin:
+      out << YAML::Key << "library" << YAML::Value << b.library;
+      if (!b.parameters.empty()) {
+        out << YAML::Key << "parameters" << YAML::Value << YAML::Flow << YAML::BeginMap;
+        for (const auto& [name, value] : b.parameters) EmitNumber(out, name.c_str(), value);
+        out << YAML::EndMap;
+      }
+      break;
+  }
+  if (sampled) {
+    EmitNumber(out, "sample_period", b.sample_period);
+    EmitNumber(out, "offset", b.sample_offset);
+  }
+  out << YAML::EndMap;
+}
+
+void EmitNames(YAML::Emitter& out, const char* key, const std::vector<std::string>& names) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const std::string& n : names) out << n;
+  out << YAML::EndSeq;
+}
+
+}  // namespace
+
+const std::vector<std::string>& ControllerSectionKeys() {
+  static const std::vector<std::string> kKeys = {"controllers"};
+  return kKeys;
+}
+
+void ReadControllerSection(const YAML::Node& root, const std::string& path,
+                           Diagnostics* diagnostics,
+                           std::vector<control::ControllerSpec>* controllers) {
+  if (!root.IsMap() || !root["controllers"].IsDefined()) return;
+  SourceLoc loc{path, 0, 0};
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == "controllers") {
+      const YAML::Mark mark = it->first.Mark();
+      if (!mark.is_null()) loc = SourceLoc{path, mark.line + 1, mark.column + 1};
+      break;
+    }
+  }
+  ControllerReader reader(path, diagnostics);
+  reader.ReadControllers(Item{root["controllers"], loc, "controllers"}, controllers);
+}
+
+void EmitControllerSection(const std::vector<control::ControllerSpec>& controllers,
+                           YAML::Emitter* out_ptr) {
+  if (controllers.empty()) return;
+  YAML::Emitter& out = *out_ptr;
+  out << YAML::Key << "controllers" << YAML::Value << YAML::BeginSeq;
+  for (const ControllerSpec& c : controllers) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "name" << YAML::Value << c.name;
+    out << YAML::Key << "blocks" << YAML::Value << YAML::BeginSeq;
+    for (const BlockSpec& b : c.blocks) EmitBlock(out, b);
+    out << YAML::EndSeq;
+    if (!c.outputs.empty()) {
+      out << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap;
+      for (const control::CommandOutputSpec& o : c.outputs)
+        out << YAML::Key << o.command << YAML::Value << o.source.name;
+      out << YAML::EndMap;
+    }
+    if (c.roles.declared) {
+      out << YAML::Key << "roles" << YAML::Value << YAML::BeginMap;
+      EmitNames(out, "sensor_signals", c.roles.sensor_signals);
+      EmitNames(out, "control_outputs", c.roles.control_outputs);
+      EmitNames(out, "plant_inputs", c.roles.plant_inputs);
+      EmitNames(out, "sensor_noise", c.roles.sensor_noise);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+std::vector<control::ControllerSpec> ReadControllersText(const std::string& text,
+                                                         const std::string& path,
+                                                         Diagnostics* diagnostics) {
+  std::vector<control::ControllerSpec> controllers;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    diagnostics->Error(SourceLoc{path, e.mark.line + 1, e.mark.column + 1}, "",
+                       "YAML syntax error: " + e.msg);
+    return controllers;
+  }
+  ReadControllerSection(root, path, diagnostics, &controllers);
+  return controllers;
+}
+
+std::string FormatControllersText(const std::vector<control::ControllerSpec>& controllers) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  EmitControllerSection(controllers, &out);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace flexdyn::io
