@@ -87,6 +87,11 @@ lin::StateSpace LoadSystem(const Common& c, std::string* source_note) {
   Diagnostics diagnostics;
   lin::StateSpace sys;
   bool ok = false;
+  const int points = (c.at_time_s >= 0.0) + (!c.state_file.empty()) + c.equilibrium;
+  if (points > 1) throw CommandError("give at most one of --at-time, --state, --equilibrium");
+  if (points > 0 && c.model.empty()) {
+    throw CommandError("--at-time, --state and --equilibrium choose where a MODEL is linearized");
+  }
   if (!c.model.empty()) {
     lin::OperatingPointRequest req;
     req.model_path = c.model;

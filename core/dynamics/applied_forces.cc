@@ -27,6 +27,12 @@ void AddAppliedForces(const Model& model, double t, Workspace* ws) {
     kinematics::CalcPointPose(sensor.point, bw.xi, &R_BS, &rho_B, &Jsigma);
     Eigen::Vector3d f_S, T_S;
     CalcLoadInSensorFrame(load, t, bw.R_NB * R_BS, &f_S, &T_S);
+    if (ws->control_commands.size() > 0) {  // commanded components, same frame as the load's
+      const Eigen::Matrix<double, 6, 1> c = ws->control_commands.segment<6>(load.command_index);
+      const Eigen::Matrix3d R_SN = (bw.R_NB * R_BS).transpose();
+      f_S += load.inertial_frame ? Eigen::Vector3d(R_SN * c.head<3>()) : Eigen::Vector3d(c.head<3>());
+      T_S += load.inertial_frame ? Eigen::Vector3d(R_SN * c.tail<3>()) : Eigen::Vector3d(c.tail<3>());
+    }
     if (f_S.isZero(0.0) && T_S.isZero(0.0)) continue;
     // CR-144020 eq. II-74, [b_s]^T [T_S; f_S] with [b_s] of eq. II-78 written out
     // (kinematics::CalcSensorCoefficients forms the same matrix):

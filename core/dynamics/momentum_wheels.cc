@@ -77,6 +77,7 @@ void UpdateWheels(const Model& model, double t, const Eigen::VectorXd& y, Worksp
     } else {
       double command = w.torque.Value(t);
       if (ws->wheel_torque_commands.size() > 0) command += ws->wheel_torque_commands(i);
+      if (ws->control_commands.size() > 0) command += ws->control_commands(w.command_index);
       CalcShaftTorque(w, command, &ww);
     }
   }

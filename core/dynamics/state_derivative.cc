@@ -5,6 +5,7 @@
 
 #include "core/dynamics/applied_forces.h"
 #include "core/dynamics/constraint_solver.h"
+#include "core/dynamics/control_coupling.h"
 #include "core/dynamics/generalized_inputs.h"
 #include "core/dynamics/momentum_wheels.h"
 #include "core/dynamics/multibody_kinematics.h"
@@ -240,6 +241,8 @@ void AssembleStateDerivative(const Model& model, Workspace* ws, Eigen::VectorXd*
   const std::vector<int>& ind = model.independent_speeds();
   for (size_t i = 0; i < ind.size(); ++i) (*ydot)(nq + static_cast<int>(i)) = u_dot(ind[i]);
   if (model.num_wheels() > 0) CalcWheelRates(model, *ws, ydot);
+  if (model.control() != nullptr)
+    ydot->segment(model.control_state_offset(), ws->control_state_dot.size()) = ws->control_state_dot;
 }
 
 }  // namespace
@@ -265,6 +268,7 @@ EvalStatus CalcStateDerivative(const Model& model, double t, const Eigen::Vector
   if (!CheckFinite(model, t, y, "state ", &status)) return status;
   // Steps 1-3: positions, kinematic coefficients, dependent velocities, position rates.
   CalcAllSpeeds(model, t, y, ws, &ws->u_state);
+  if (model.control() != nullptr) EvaluateControllers(model, t, y, ws);  // control_coupling.h
   if (model.num_wheels() > 0) UpdateWheels(model, t, y, ws);
   CalcLoopHingeRates(model, ws);
   if (!CalcHingeTerms(model, t, ws, &status)) return status;

@@ -1,5 +1,6 @@
 #include "core/dynamics/workspace.h"
 
+#include "core/control/control_system.h"
 #include "core/dynamics/constraint_solver.h"
 #include "core/dynamics/momentum_wheels.h"
 
@@ -46,6 +47,7 @@ Workspace::Workspace(const Model& model)
     for (int c = 0; c < 3; ++c) hinges[k].coords.theta(c) = hinge.coords[c].initial;
   }
   wheels.resize(model.num_wheels());
+  if (model.control() != nullptr) control_discrete = model.control()->InitialDiscreteState();
   u.setZero(model.num_speeds());
   lambda.setZero(model.num_constraints());
   u_state.setZero(model.num_speeds());

@@ -96,6 +96,11 @@ class Workspace {
   /// Wheel motor torque commands added to the model's (num_wheels, N m), or empty: set by
   /// controllers and by linear analysis (plant inputs "wheel.<name>.torque").
   Eigen::VectorXd wheel_torque_commands;
+  // Controllers (core/dynamics/control_coupling.h); empty without them.
+  Eigen::VectorXd control_signals;   ///< Model::control_signal_names() values
+  Eigen::VectorXd control_commands;  ///< Model::control_command_names() values
+  Eigen::VectorXd control_state_dot; ///< rates of the controller continuous states
+  Eigen::VectorXd control_discrete;  ///< held discrete states, updated by the simulator
 };
 
 }  // namespace flexdyn::dynamics

@@ -8,8 +8,10 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
+#include "core/control/control_system.h"
 #include "core/dynamics/momentum_wheels.h"
 #include "core/dynamics/monitors.h"
 #include "core/dynamics/sensor_outputs.h"
@@ -146,8 +148,27 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
 
   const int n = model.num_states();
   Eigen::VectorXd y = model.initial_state();
+  // Discrete controller update at t (sample hits, PWM pulse ends): evaluates the signals at
+  // (t, y) and replaces the held states; the integrator is restarted afterwards.
+  const control::ControlSystem* control = model.control();
+  auto discrete_update = [&](double t_hit) {
+    dynamics::EvalStatus s = dynamics::CalcStateDerivative(model, t_hit, y, &ws, &ctx.ydot);
+    if (!s.ok) return s;
+    Eigen::VectorXd x_d_next;
+    const Eigen::VectorXd x_c =
+        y.segment(model.control_state_offset(), control->num_continuous_states());
+    control->UpdateDiscrete(t_hit, x_c, ws.control_discrete, ws.control_signals, &x_d_next);
+    ws.control_discrete = x_d_next;
+    return s;
+  };
+  auto next_event = [&](double t_now) {
+    return control != nullptr ? control->NextEventTime(t_now, ws.control_discrete)
+                              : std::numeric_limits<double>::infinity();
+  };
+  dynamics::EvalStatus status;
+  if (control != nullptr && control->HasSampleHit(0.0)) status = discrete_update(0.0);
   // Row at t = 0 (also checks that the initial state evaluates).
-  dynamics::EvalStatus status = dynamics::CalcStateDerivative(model, 0.0, y, &ws, &ctx.ydot);
+  if (status.ok) status = dynamics::CalcStateDerivative(model, 0.0, y, &ws, &ctx.ydot);
   if (!status.ok) {
     result.status = RunStatus::kFailed;
     result.message = status.message;
@@ -186,7 +207,28 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
   double t = 0.0;
   for (long i = 1; i <= num_outputs; ++i) {
     const double t_out = std::min(options.t_end, static_cast<double>(i) * options.output_step);
-    const int flag = CVode(mem, t_out, nv, &t, CV_NORMAL);
+    int flag = 0;
+    // Integrate to t_out through the controller events before it (stop, update, restart).
+    for (double t_event = next_event(t); t_event < t_out - 1e-12 * t_out && flag >= 0 && !ctx.cancelled;
+         t_event = next_event(t)) {
+      CVodeSetStopTime(mem, t_event);
+      flag = CVode(mem, t_event, nv, &t, CV_NORMAL);
+      if (flag < 0 || ctx.cancelled) break;
+      y = Eigen::Map<Eigen::VectorXd>(NV_DATA_S(nv), n);
+      status = discrete_update(t);
+      if (!status.ok) break;
+      CVodeReInit(mem, t, nv);
+    }
+    if (!status.ok) {
+      result.status = RunStatus::kFailed;
+      result.message = status.message;
+      break;
+    }
+    const bool event_at_output = std::abs(next_event(t) - t_out) <= 1e-12 * t_out;
+    if (flag >= 0 && !ctx.cancelled) {
+      CVodeSetStopTime(mem, t_out);
+      flag = CVode(mem, t_out, nv, &t, CV_NORMAL);
+    }
     if (ctx.cancelled) {
       result.status = RunStatus::kCancelled;
       result.message = "cancelled at t = " + std::to_string(t);
@@ -209,6 +251,15 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
       break;
     }
     history->AppendRow(OutputRow(model, t, y, ws, num_columns));
+    if (event_at_output) {  // a sample hit on the output time: the row shows the values before it
+      status = discrete_update(t);
+      if (!status.ok) {
+        result.status = RunStatus::kFailed;
+        result.message = status.message;
+        break;
+      }
+      CVodeReInit(mem, t, nv);
+    }
     if (observer != nullptr) {
       observer->OnProgress(t, options.t_end);
       if (observer->CancelRequested()) {

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "core/io/matrix_file.h"
+#include "core/io/model_file_control.h"
 #include "core/io/model_file_environment.h"
 #include "core/io/units.h"
 
@@ -679,6 +680,7 @@ ModelSpec ModelReader::Read(const std::string& text) {
 
   std::vector<std::string> top_keys = {"flexdyn_model", "name", "bodies", "hinges", "simulation"};
   for (const std::string& key : EnvironmentSectionKeys()) top_keys.push_back(key);
+  for (const std::string& key : ControllerSectionKeys()) top_keys.push_back(key);
   const MapFields top(&r_, root_item, top_keys, "the top level of the model file");
   if (const Item* name = top.Find("name")) {
     r_.String(*name, &spec_.name);
@@ -728,6 +730,7 @@ ModelSpec ModelReader::Read(const std::string& text) {
     }
   }
   ReadEnvironmentSections(root, r_.file(), diagnostics_, &spec_);  // model_file_environment.cc
+  ReadControllerSection(root, r_.file(), diagnostics_, &spec_.controllers);  // model_file_control.cc
   return spec_;
 }
 
@@ -2112,7 +2115,8 @@ std::string FormatModel(const ModelSpec& spec, SideFiles* side) {
   out << YAML::Key << "hinges" << YAML::Value << YAML::BeginSeq;
   for (const HingeSpec& hinge : spec.hinges) EmitHinge(out, hinge);
   out << YAML::EndSeq;
-  EmitEnvironmentSections(spec, &out);  // sensors, loads, environment
+  EmitEnvironmentSections(spec, &out);  // sensors, loads, environment, wheels
+  EmitControllerSection(spec.controllers, &out);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

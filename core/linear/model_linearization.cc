@@ -1,18 +1,439 @@
+// FlexDyn models as linear-analysis plants (CR-144020 section III.A; docs/linear-analysis.md
+// "FlexDyn models as plants"): the engine's state derivative over the independent states (after
+// its constraint elimination), generalized forces along all speeds as inputs, and as outputs the
+// linear states followed by the named sensor signals (III-20), about the operating point asked for.
+//
+// Linear state z: the model state y (model.num_states(), auxiliary states included) except that
+// each quaternion hinge's q_PQ (4 entries) is replaced by a small rotation dtheta (3 entries) of Q
+// from its nominal attitude, along Q:  q_PQ = q_ref (x) (sqrt(1 - |dtheta/2|^2), dtheta/2).
+// The nominal attitude turns at the operating point's w_PQ_Q, so a steady motion (a steady spin,
+// LVLH-aligned gravity-gradient libration) gives a time-invariant A, and the unit-norm direction
+// of the quaternion (a spurious zero eigenvalue) disappears. In closed loops the positions of the
+// dependent speeds are not in z: they are recomputed from the others by closing the loops.
 #include "core/linear/model_linearization.h"
 
+#include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
 #include <stdexcept>
 
-namespace flexdyn::linear {
+#include "core/dynamics/generalized_inputs.h"
+#include "core/dynamics/multibody_kinematics.h"
+#include "core/dynamics/sensor_outputs.h"
+#include "core/dynamics/state_derivative.h"
+#include "core/integration/simulator.h"
+#include "core/io/matrix_file.h"
+#include "core/io/model_file.h"
+#include "core/model/model.h"
 
-// HOOK (lead): replace this body with the model engine's problem setup. It is deliberately not a
-// fake result: every caller sees that FlexDyn models cannot be linearized yet.
+namespace flexdyn::linear {
+namespace {
+
+const char* const kRotationNames[3] = {"dtheta_x", "dtheta_y", "dtheta_z"};
+
+// Map between the model state y and the linear state z about a reference state y_ref.
+class StateMap {
+ public:
+  StateMap(const Model& model, double t, const Eigen::VectorXd& y_ref)
+      : model_(model), t_(t), y_ref_(y_ref) {
+    const std::vector<std::string> names = model.state_names();
+    const int ny = model.num_states();
+    z_index_.assign(ny, -1);
+    std::vector<bool> in_quaternion(ny, false), dependent(ny, false);
+    for (int k : model.tree_order()) {
+      const Hinge& h = model.hinge(k);
+      if (!h.quaternion) continue;
+      quaternion_offsets_.push_back(h.q_offset);
+      for (int i = 0; i < 4; ++i) in_quaternion[h.q_offset + i] = true;
+    }
+    // Closed loops: the positions that belong to dependent speeds are recomputed from the others
+    // so that the loops close (coordinate partitioning), so z holds the independent ones only.
+    if (model.has_loops()) {
+      std::vector<int> position_of_speed(model.num_speeds(), -1);  // -1: quaternion rotation
+      for (int k : model.tree_order()) {
+        const Hinge& h = model.hinge(k);
+        const int rot = h.quaternion ? 3 : 0;
+        for (int j = rot; j < h.num_u; ++j) position_of_speed[h.u_offset + j] = h.q_offset + j + (rot ? 1 : 0);
+      }
+      for (const Body& b : model.bodies())
+        for (int j = 0; j < b.num_modes; ++j) position_of_speed[b.xidot_offset + j] = b.xi_offset + j;
+      for (int sp : model.dependent_speeds()) {
+        if (position_of_speed[sp] < 0) {
+          dependent_positions_.clear();  // a dependent quaternion rotation: keep all positions
+          break;
+        }
+        dependent_positions_.push_back(position_of_speed[sp]);
+      }
+      for (int i : dependent_positions_) dependent[i] = true;
+      if (!dependent_positions_.empty()) loop_ws_ = std::make_unique<dynamics::Workspace>(model);
+    }
+    int nz = 0;
+    for (int i = 0; i < ny; ++i) {
+      if (dependent[i]) continue;
+      if (in_quaternion[i]) {
+        if (i > 0 && in_quaternion[i - 1]) continue;  // one block of 3 per quaternion
+        rotation_z_.push_back(nz);
+        const std::string prefix = names[i].substr(0, names[i].size() - 3);  // strip "q_w"
+        for (const char* c : kRotationNames) z_names_.push_back(prefix + c);
+        nz += 3;
+      } else {
+        z_index_[i] = nz++;
+        z_names_.push_back(names[i]);
+      }
+    }
+    z_ref_ = Eigen::VectorXd::Zero(nz);
+    for (int i = 0; i < ny; ++i)
+      if (z_index_[i] >= 0) z_ref_(z_index_[i]) = y_ref(i);
+    for (int q : quaternion_offsets_) {
+      Eigen::Quaterniond qr = Quaternion(y_ref, q);
+      qr.normalize();
+      y_ref_.segment<4>(q) << qr.w(), qr.x(), qr.y(), qr.z();
+    }
+    if (loop_ws_) y_ref_ = ToModelState(z_ref_);  // closes the loops at the reference
+  }
+
+  int size() const { return static_cast<int>(z_ref_.size()); }
+  const Eigen::VectorXd& z_ref() const { return z_ref_; }
+  const Eigen::VectorXd& y_ref() const { return y_ref_; }
+  const std::vector<std::string>& names() const { return z_names_; }
+  /// z index of model-state entry i, or -1 for quaternion entries.
+  int z_index(int i) const { return z_index_[i]; }
+  const std::vector<int>& rotation_z() const { return rotation_z_; }
+
+  /// y(z). Throws if a rotation leaves the chart (|dtheta| >= 2).
+  Eigen::VectorXd ToModelState(const Eigen::VectorXd& z) const {
+    Eigen::VectorXd y = y_ref_;
+    for (Eigen::Index i = 0; i < y.size(); ++i)
+      if (z_index_[i] >= 0) y(i) = z(z_index_[i]);
+    for (size_t k = 0; k < quaternion_offsets_.size(); ++k) {
+      const Eigen::Vector3d v = 0.5 * z.segment<3>(rotation_z_[k]);
+      if (v.squaredNorm() >= 1.0) throw std::runtime_error("linearization: attitude perturbation too large");
+      const Eigen::Quaterniond dq(std::sqrt(1.0 - v.squaredNorm()), v(0), v(1), v(2));
+      const Eigen::Quaterniond q = Quaternion(y_ref_, quaternion_offsets_[k]) * dq;
+      y.segment<4>(quaternion_offsets_[k]) << q.w(), q.x(), q.y(), q.z();
+    }
+    if (loop_ws_) CloseLoops(&y);
+    return y;
+  }
+
+  /// Number of positions recomputed from the loop closure (0 for trees).
+  int num_dependent_positions() const { return static_cast<int>(dependent_positions_.size()); }
+
+  /// z_dot from y(z) and y_dot. The nominal attitude turns as q_ref_dot = q_ref (x) w_half_ref
+  /// (w_half_ref = w_PQ_Q / 2 at the operating point, set by SetReferenceRates), so with
+  /// dq = q_ref^-1 (x) q:  dq_dot = q_ref^-1 (x) q_dot - w_half_ref (x) dq,  dtheta_dot = 2 vec(dq_dot).
+  Eigen::VectorXd ToLinearRate(const Eigen::VectorXd& y, const Eigen::VectorXd& y_dot) const {
+    Eigen::VectorXd z_dot(size());
+    for (Eigen::Index i = 0; i < y.size(); ++i)
+      if (z_index_[i] >= 0) z_dot(z_index_[i]) = y_dot(i);
+    for (size_t k = 0; k < quaternion_offsets_.size(); ++k) {
+      const int o = quaternion_offsets_[k];
+      const Eigen::Quaterniond qr_inv = Quaternion(y_ref_, o).conjugate();
+      const Eigen::Quaterniond dq = qr_inv * Quaternion(y, o);
+      const Eigen::Quaterniond a = qr_inv * Quaternion(y_dot, o);
+      const Eigen::Quaterniond b = w_half_ref_[k] * dq;
+      z_dot.segment<3>(rotation_z_[k]) = 2.0 * (a.vec() - b.vec());
+    }
+    return z_dot;
+  }
+
+  void SetReferenceRates(const Eigen::VectorXd& y_dot_ref) {
+    w_half_ref_.clear();
+    for (int o : quaternion_offsets_) {
+      Eigen::Quaterniond w = Quaternion(y_ref_, o).conjugate() * Quaternion(y_dot_ref, o);
+      w.w() = 0.0;  // exactly a pure quaternion for a unit q_ref
+      w_half_ref_.push_back(w);
+    }
+  }
+
+ private:
+  static Eigen::Quaterniond Quaternion(const Eigen::VectorXd& y, int o) {
+    return Eigen::Quaterniond(y(o), y(o + 1), y(o + 2), y(o + 3));
+  }
+
+  // Closure error of the constrained coordinates of all loop hinges at positions y.head(nq).
+  Eigen::VectorXd Closure(const Eigen::VectorXd& y) const {
+    dynamics::UpdatePositions(model_, t_, y.head(model_.num_positions()), loop_ws_.get());
+    std::vector<double> c;
+    for (int k : model_.loop_hinges())
+      for (int j : model_.hinge(k).constrained_coords) c.push_back(loop_ws_->hinges[k].closure(j));
+    return Eigen::Map<const Eigen::VectorXd>(c.data(), static_cast<Eigen::Index>(c.size()));
+  }
+
+  // Newton (minimum norm: loop constraints may be redundant) on the dependent positions.
+  void CloseLoops(Eigen::VectorXd* y) const {
+    Eigen::VectorXd c = Closure(*y);
+    for (int iter = 0; iter < 30 && c.lpNorm<Eigen::Infinity>() > 1e-14; ++iter) {
+      Eigen::MatrixXd J(c.size(), dependent_positions_.size());
+      for (size_t j = 0; j < dependent_positions_.size(); ++j) {
+        const int i = dependent_positions_[j];
+        const double h = 1e-7 * std::max(1.0, std::abs((*y)(i)));
+        Eigen::VectorXd yp = *y, ym = *y;
+        yp(i) += h;
+        ym(i) -= h;
+        J.col(j) = (Closure(yp) - Closure(ym)) / (2.0 * h);
+      }
+      Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(J);
+      cod.setThreshold(1e-10);
+      const Eigen::VectorXd step = cod.solve(-c);
+      for (size_t j = 0; j < dependent_positions_.size(); ++j) (*y)(dependent_positions_[j]) += step(j);
+      const Eigen::VectorXd c_new = Closure(*y);
+      if (c_new.lpNorm<Eigen::Infinity>() >= c.lpNorm<Eigen::Infinity>() && step.norm() < 1e-15) break;
+      c = c_new;
+    }
+    if (!(c.lpNorm<Eigen::Infinity>() <= 1e-10))
+      throw std::runtime_error("linearization: the closed loop cannot be closed at a perturbed "
+                               "state (closure error " + std::to_string(c.lpNorm<Eigen::Infinity>()) + ")");
+  }
+
+  const Model& model_;
+  double t_ = 0.0;
+  std::vector<int> dependent_positions_;
+  // Scratch of the loop closure: one StateMap is used from one thread at a time.
+  mutable std::unique_ptr<dynamics::Workspace> loop_ws_;
+  Eigen::VectorXd y_ref_, z_ref_;
+  std::vector<int> z_index_, quaternion_offsets_, rotation_z_;
+  std::vector<std::string> z_names_;
+  std::vector<Eigen::Quaterniond> w_half_ref_;
+};
+
+// Evaluates the model at (t, y) with generalized input forces u (num_speeds, or empty).
+Eigen::VectorXd EvalModel(const Model& model, double t, const Eigen::VectorXd& y,
+                          const Eigen::VectorXd& u, dynamics::Workspace* ws) {
+  ws->input_forces = u;
+  Eigen::VectorXd y_dot;
+  const dynamics::EvalStatus status = dynamics::CalcStateDerivative(model, t, y, ws, &y_dot);
+  if (!status.ok) throw std::runtime_error("linearization: model evaluation failed: " + status.message);
+  return y_dot;
+}
+
+// The DynamicsFunction over z. Each function owns its workspace: one linearization calls f from
+// one thread, but two linearizations of one model can run at once.
+DynamicsFunction MakeModelFunction(const std::shared_ptr<const Model>& model,
+                                   const std::shared_ptr<const StateMap>& map) {
+  auto ws = std::make_shared<dynamics::Workspace>(*model);
+  return [model, map, ws](double t, const Eigen::VectorXd& z, const Eigen::VectorXd& u,
+                          Eigen::VectorXd* z_dot, Eigen::VectorXd* y_out) {
+    const Eigen::VectorXd y = map->ToModelState(z);
+    const Eigen::VectorXd y_dot = EvalModel(*model, t, y, u, ws.get());
+    *z_dot = map->ToLinearRate(y, y_dot);
+    if (y_out != nullptr) {
+      Eigen::VectorXd sensors;
+      dynamics::CalcSensorOutputs(*model, t, *ws, &sensors);
+      y_out->resize(z.size() + sensors.size());
+      *y_out << z, sensors;
+    }
+  };
+}
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+}  // namespace
+
+bool FindModelEquilibrium(const Model& model, double t, Eigen::VectorXd* y,
+                          EquilibriumReport* report) {
+  EquilibriumReport local;
+  EquilibriumReport& rep = report != nullptr ? *report : local;
+  rep = EquilibriumReport{};
+  const Eigen::VectorXd u_none;
+  const int nq = model.num_positions(), ns = model.num_independent_speeds();
+  const int aux = model.aux_state_offset(), ny = model.num_states();
+  const std::vector<std::string> names = model.state_names();
+  StateMap map(model, t, *y);
+  dynamics::Workspace ws(model);
+  const Eigen::VectorXd y_dot0 = EvalModel(model, t, map.y_ref(), u_none, &ws);
+  // Unknowns: quaternion rotations, and the positions and auxiliary states that are at rest;
+  // positions (and auxiliary states) that move steadily and all speeds are held.
+  // Residual: the speed rates and the rates of the auxiliary states at rest.
+  constexpr double kRestRate = 1e-10;
+  std::vector<int> unknowns(map.rotation_z().begin(), map.rotation_z().end());
+  for (int r : map.rotation_z()) unknowns.insert(unknowns.end(), {r + 1, r + 2});
+  std::vector<int> residual_rows;  // model-state indices
+  std::vector<std::string> residual_names;
+  for (int i = 0; i < ny; ++i) {
+    const int zi = map.z_index(i);
+    if (zi < 0) continue;
+    const bool at_rest = std::abs(y_dot0(i)) <= kRestRate;
+    const bool is_speed = i >= nq && i < nq + ns;
+    if ((i < nq || i >= aux) && at_rest) unknowns.push_back(zi);
+    if (is_speed || (i >= aux && at_rest)) {
+      residual_rows.push_back(i);
+      residual_names.push_back(names[i]);
+    }
+  }
+  std::sort(unknowns.begin(), unknowns.end());
+  auto residual = [&](const Eigen::VectorXd& z) {
+    const Eigen::VectorXd y_dot = EvalModel(model, t, map.ToModelState(z), u_none, &ws);
+    Eigen::VectorXd r(residual_rows.size());
+    for (size_t k = 0; k < residual_rows.size(); ++k) r(k) = y_dot(residual_rows[k]);
+    return r;
+  };
+  Eigen::VectorXd z = map.z_ref();
+  Eigen::VectorXd r = residual(z);
+  const double r0 = r.size() ? r.lpNorm<Eigen::Infinity>() : 0.0;
+  // Round-off floor: the residual terms are of the size of the rates of the state (e.g. w x J w
+  // of a spinning body is ~ |w| |y_dot|), so 1e-14 of the largest |y_dot| is noise.
+  double tol = std::max(1e-12 * r0, 1e-14 * y_dot0.lpNorm<Eigen::Infinity>());
+  rep.initial_residual = r0;
+  // Minimum-norm Gauss-Newton correction at z (the Jacobian is rank deficient for cyclic
+  // coordinates); central-difference Jacobian (smooth residual: 1e-6 steps, ~1e-10 relative).
+  // Also raises tol to what a 1e-12 displacement of the unknowns gives.
+  auto newton_step = [&](const Eigen::VectorXd& zz, const Eigen::VectorXd& rr) {
+    Eigen::MatrixXd J(rr.size(), unknowns.size());
+    for (size_t j = 0; j < unknowns.size(); ++j) {
+      const int k = unknowns[j];
+      const double h = 1e-6 * std::max(1.0, std::abs(zz(k)));
+      Eigen::VectorXd zp = zz, zm = zz;
+      zp(k) += h;
+      zm(k) -= h;
+      J.col(j) = (residual(zp) - residual(zm)) / (2.0 * h);
+    }
+    tol = std::max(tol, 1e-12 * J.cwiseAbs().maxCoeff() * std::max(1.0, zz.lpNorm<Eigen::Infinity>()));
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(J);
+    cod.setThreshold(1e-10);
+    return Eigen::VectorXd(cod.solve(-rr));
+  };
+  // Iterate to the tolerance, then up to two polishing steps while |r| still decreases.
+  int polish = 0;
+  for (int iter = 0; iter < 50 && !unknowns.empty() && polish < 2; ++iter) {
+    const Eigen::VectorXd step = newton_step(z, r);
+    if (r.lpNorm<Eigen::Infinity>() <= tol) ++polish;
+    double lambda = 1.0;  // backtracking so that |r| decreases
+    Eigen::VectorXd z_new = z, r_new = r;
+    for (int ls = 0; ls < 20; ++ls, lambda *= 0.5) {
+      z_new = z;
+      for (size_t j = 0; j < unknowns.size(); ++j) z_new(unknowns[j]) += lambda * step(j);
+      try {
+        r_new = residual(z_new);
+      } catch (const std::runtime_error&) {
+        continue;  // out of the attitude chart or a failed evaluation: shorter step
+      }
+      if (r_new.norm() < r.norm()) break;
+    }
+    ++rep.iterations;
+    if (!(r_new.norm() < r.norm())) break;  // no descent: at a (least-squares) minimum
+    z = z_new;
+    r = r_new;
+  }
+  // Accuracy of the solution, per unknown: the size of the Newton correction at the final z.
+  Eigen::VectorXd accuracy = Eigen::VectorXd::Zero(z.size());
+  if (!unknowns.empty() && r.size() > 0 && r.lpNorm<Eigen::Infinity>() > 0.0) {
+    const Eigen::VectorXd step = newton_step(z, r);
+    for (size_t j = 0; j < unknowns.size(); ++j) accuracy(unknowns[j]) = std::abs(step(j));
+  }
+  rep.final_residual = r.size() ? r.lpNorm<Eigen::Infinity>() : 0.0;
+  if (r.size() > 0 && rep.final_residual > tol) {
+    Eigen::Index worst = 0;
+    r.cwiseAbs().maxCoeff(&worst);
+    rep.message = "no equilibrium found: residual |rate| = " + Num(rep.final_residual) + " of '" +
+                  residual_names[worst] + "' (started at " + Num(r0) + ", tolerance " + Num(tol) +
+                  ") after " + std::to_string(rep.iterations) +
+                  " Gauss-Newton steps on the positions at rest and the quaternion attitudes, "
+                  "speeds held at their given values" +
+                  (unknowns.empty() ? std::string(" (no position is at rest: nothing to adjust)")
+                                    : std::string());
+    return false;
+  }
+  // Unknowns within the search's accuracy of 0 (e.g. 1e-25 m, moved by round-off) become exactly
+  // 0: the report's linearization method would otherwise perturb them by 1 % of that value.
+  double z_max = 1.0;
+  for (int k : unknowns) z_max = std::max(z_max, std::abs(z(k)));
+  for (int k : unknowns)
+    if (std::abs(z(k)) <= std::max(accuracy(k), 1e-14 * z_max)) z(k) = 0.0;
+  *y = map.ToModelState(z);
+  return true;
+}
+
 bool MakeModelLinearizationProblem(const OperatingPointRequest& request,
                                    ModelLinearizationProblem* problem, Diagnostics* diagnostics) {
-  (void)problem;
-  (void)diagnostics;
-  throw std::logic_error("FlexDyn model linearization is not available yet (model '" +
-                         request.model_path +
-                         "'); use --ss PREFIX or --mat FILE with a state-space model");
+  const ModelSpec spec = io::ReadModelFile(request.model_path, diagnostics);
+  if (diagnostics->has_errors()) return false;
+  const std::shared_ptr<const Model> model = Compile(spec, CompileOptions{}, diagnostics);
+  if (!model || diagnostics->has_errors()) return false;
+  const SourceLoc where{request.model_path};
+  Eigen::VectorXd y0 = model->initial_state();
+  double t = 0.0;
+  try {
+    switch (request.kind) {
+      case OperatingPointRequest::Kind::kInitialState:
+        break;
+      case OperatingPointRequest::Kind::kAtTime: {
+        if (!(request.at_time_s >= 0.0)) {
+          diagnostics->Error(where, "--at-time", "the time must be >= 0 s");
+          return false;
+        }
+        if (request.at_time_s == 0.0) break;
+        integration::SimulationOptions options =
+            integration::SimulationOptions::FromSpec(model->simulation());
+        options.t_end = request.at_time_s;
+        options.output_step = request.at_time_s;
+        integration::TimeHistory history;
+        const integration::RunResult run = integration::Simulate(model, options, &history);
+        if (run.status != integration::RunStatus::kCompleted || history.num_rows() == 0) {
+          diagnostics->Error(where, "--at-time", "the nonlinear run did not reach t = " +
+                             Num(request.at_time_s) + " s: " + run.message);
+          return false;
+        }
+        const Eigen::VectorXd row = history.Row(history.num_rows() - 1);
+        y0 = row.segment(1, model->num_states());  // columns: t, the states, ...
+        t = row(0);
+        break;
+      }
+      case OperatingPointRequest::Kind::kStateFile: {
+        const Eigen::MatrixXd x =
+            io::ReadMatrixFile(request.state_file, diagnostics, where, "--state");
+        if (diagnostics->has_errors()) return false;
+        if (x.size() != model->num_states() || (x.rows() != 1 && x.cols() != 1)) {
+          diagnostics->Error(SourceLoc{request.state_file}, "--state",
+                             "needs one row or column of " + std::to_string(model->num_states()) +
+                                 " values (the model's states, in the order of the `flexdyn-cli "
+                                 "simulate` columns after t), got " + std::to_string(x.rows()) +
+                                 " x " + std::to_string(x.cols()));
+          return false;
+        }
+        y0 = Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
+        break;
+      }
+      case OperatingPointRequest::Kind::kEquilibrium: {
+        EquilibriumReport rep;
+        if (!FindModelEquilibrium(*model, t, &y0, &rep)) {
+          diagnostics->Error(where, "--equilibrium", rep.message);
+          return false;
+        }
+        break;
+      }
+    }
+  } catch (const std::runtime_error& e) {
+    diagnostics->Error(where, "operating point", e.what());
+    return false;
+  }
+  auto map = std::make_shared<StateMap>(*model, t, y0);
+  {
+    dynamics::Workspace ws(*model);
+    const Eigen::VectorXd y_dot_ref = EvalModel(*model, t, map->y_ref(), Eigen::VectorXd(), &ws);
+    map->SetReferenceRates(y_dot_ref);
+  }
+  problem->f = MakeModelFunction(model, map);
+  problem->t = t;
+  problem->x0 = map->z_ref();
+  problem->u0 = Eigen::VectorXd::Zero(model->num_speeds());
+  problem->state_names = map->names();
+  problem->input_names = dynamics::GeneralizedInputNames(*model);
+  problem->output_names = problem->state_names;
+  const std::vector<std::string> sensors = dynamics::SensorOutputColumns(*model);
+  problem->output_names.insert(problem->output_names.end(), sensors.begin(), sensors.end());
+  problem->model_state = map->y_ref();
+  // Angles, modal coordinates and rates have different scales; Richardson steps start at
+  // 5 % of max(|value|, 1).
+  problem->options.variable_scale = Eigen::VectorXd::Ones(map->size() + model->num_speeds());
+  return true;
 }
 
 bool LinearizeModel(const OperatingPointRequest& request, const LinearizationOptions* options,

@@ -1,13 +1,16 @@
 #pragma once
-// HOOK for the FlexDyn model engine (lead): how `flexdyn-cli linearize/eig/tf/... MODEL
-// [--at-time T | --state FILE | --equilibrium]` turns a model file into a state space.
+// FlexDyn models as linear-analysis plants: how `flexdyn-cli linearize/eig/tf/... MODEL
+// [--at-time T | --state FILE | --equilibrium]` turns a model file into a state space
+// (docs/linear-analysis.md "FlexDyn models as plants").
 //
-// The linear analysis needs only a DynamicsFunction (linearize.h) over the independent states
-// (after the engine's constraint elimination) and the inputs (actuator commands), the operating
-// point, and names. MakeModelLinearizationProblem is the single function to implement; everything
-// after it (Linearize, eig, tf, margins, ...) already works on the result. Until it is implemented
-// it throws std::logic_error, and the CLI reports "FlexDyn model linearization is not available yet".
-
+//  * States z: the model state (model.num_states(), auxiliary states included, names as in
+//    `flexdyn-cli simulate`) except that each quaternion hinge's q_w..q_z is replaced by
+//    "hinge.<name>.dtheta_x/y/z", a small rotation of Q from its nominal attitude, along Q (rad).
+//    The nominal attitude turns at the operating point's w_PQ_Q, so a steady spin or an
+//    LVLH-aligned orbiting body linearizes to a time-invariant A. In closed loops the positions
+//    of the dependent speeds are dropped and recomputed by closing the loops.
+//  * Inputs u: generalized forces along all speeds (core/dynamics/generalized_inputs.h), N or N m.
+//  * Outputs: z itself, then the sensor signals of core/dynamics/sensor_outputs.h (III-20).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -15,6 +18,7 @@
 #include "core/linear/linearize.h"
 #include "core/linear/state_space.h"
 #include "core/model/diagnostics.h"
+#include "core/model/model.h"
 
 namespace flexdyn::linear {
 
@@ -44,10 +48,32 @@ struct ModelLinearizationProblem {
   std::vector<std::string> input_names;
   std::vector<std::string> output_names;
   LinearizationOptions options;  ///< engine-preferred options (e.g. variable_scale)
+  Eigen::VectorXd model_state;   ///< the operating point as a model state (num_states)
 };
 
-/// TO BE IMPLEMENTED by the model engine (see file comment). Problems with the model file go to
-/// *diagnostics; returns false on error.
+/// Outcome of the steady-state search.
+struct EquilibriumReport {
+  int iterations = 0;
+  double initial_residual = 0.0;  ///< largest |rate| of the residual entries at the start
+  double final_residual = 0.0;
+  std::string message;  ///< why it failed (names the worst residual entry)
+};
+
+/// Static equilibrium or steady motion near *y (model state, num_states) at time t: all speeds
+/// held at their values in *y; unknowns are the positions and auxiliary states at rest (|rate| <=
+/// 1e-10) and every quaternion attitude (through a 3-parameter rotation, so |q| stays 1); residual
+/// is every independent-speed rate and the rates of the auxiliary states at rest. Gauss-Newton
+/// with a central-difference Jacobian, minimum-norm steps (complete orthogonal decomposition) and
+/// backtracking. Returns false (and *y unchanged) when the residual cannot be brought below
+/// the largest of 1e-12 of the initial one, what a 1e-12 displacement gives and the round-off
+/// floor 1e-14 max|y_dot|; report->message says which rate is left. Throws std::runtime_error if the model cannot be evaluated at *y.
+bool FindModelEquilibrium(const Model& model, double t, Eigen::VectorXd* y,
+                          EquilibriumReport* report = nullptr);
+
+/// Reads and compiles the model, finds the operating point and builds the problem. Problems with
+/// the model file, the state file, the nonlinear run or the equilibrium search go to
+/// *diagnostics; returns false on error. The returned f throws std::runtime_error if the engine
+/// fails at a perturbed state.
 bool MakeModelLinearizationProblem(const OperatingPointRequest& request,
                                    ModelLinearizationProblem* problem, Diagnostics* diagnostics);
 

@@ -125,6 +125,7 @@ void CompileWheels(const ModelSpec& spec, Model* model, Diagnostics* diags) {
     M.wheels_.push_back(std::move(w));
   }
   M.aux_initial_state_ = initial.head(n_aux);
+  M.num_wheel_states_ = n_aux;
 }
 
 }  // namespace flexdyn

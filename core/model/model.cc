@@ -420,6 +420,7 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
 
   CompileEnvironment(spec, &M, diags);  // sensors, loads, environment (compile_environment.cc)
   CompileWheels(spec, &M, diags);       // momentum wheels: auxiliary states (compile_wheels.cc)
+  CompileControllers(spec, &M, diags);  // controller states (compile_controllers.cc)
 
   // ---- Initial state as the user thinks of it (CR-144020 p. II-6) ----------------------------
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(M.num_q_);

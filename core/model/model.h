@@ -24,6 +24,9 @@
 #include "core/model/time_function.h"
 
 namespace flexdyn {
+namespace control {
+class ControlSystem;
+}
 
 /// Spring/damper law on one hinge coordinate (linear or tabulated), CR-144020 eq. D-11.
 struct SpringLaw {
@@ -97,6 +100,7 @@ struct AppliedLoad {
   bool inertial_frame = false;  ///< components along N (else along the sensor triad S)
   std::array<LoadFunction, 3> force;   ///< N
   std::array<LoadFunction, 3> torque;  ///< N m
+  int command_index = -1;  ///< first of force_x..z, torque_x..z in Model::control_command_names()
 };
 
 /// Compiled `environment:` (core/dynamics/environment.h).
@@ -125,6 +129,7 @@ struct MomentumWheel {
   double static_imbalance = 0.0, dynamic_imbalance = 0.0;
   /// Spin angle at y(aux_state_offset() + aux_index); the spin rate follows unless constant speed.
   int aux_index = -1;
+  int command_index = -1;  ///< into Model::control_command_names() (variable-speed wheels)
 };
 
 struct CompileOptions {
@@ -178,6 +183,16 @@ class Model {
   const Environment& environment() const { return environment_; }
   int num_wheels() const { return static_cast<int>(wheels_.size()); }
   const std::vector<MomentumWheel>& wheels() const { return wheels_; }
+  /// The controllers (core/control/control_system.h), or nullptr without `controllers:`. Their
+  /// continuous states follow the wheel states in y; their discrete states live in the run.
+  const control::ControlSystem* control() const { return control_.get(); }
+  /// y index of the first controller state.
+  int control_state_offset() const { return aux_state_offset() + num_wheel_states_; }
+  /// Inputs the controllers read: the sensor signals, then wheel.<name>.speed (and angle).
+  const std::vector<std::string>& control_signal_names() const { return control_signal_names_; }
+  /// Commands they may drive: wheel.<name>.torque, load.<name>.force_x .. torque_z (added to
+  /// the model's own time functions).
+  const std::vector<std::string>& control_command_names() const { return control_command_names_; }
   /// Indices into wheels() of the wheels on body b.
   const std::vector<int>& wheels_on_body(int b) const { return wheels_on_body_.at(b); }
 
@@ -186,6 +201,7 @@ class Model {
                                               Diagnostics*);
   friend void CompileEnvironment(const ModelSpec&, Model*, Diagnostics*);
   friend void CompileWheels(const ModelSpec&, Model*, Diagnostics*);
+  friend void CompileControllers(const ModelSpec&, Model*, Diagnostics*);
   std::string name_;
   std::vector<Body> bodies_;
   std::vector<Hinge> hinges_;
@@ -202,6 +218,9 @@ class Model {
   std::vector<std::vector<int>> wheels_on_body_;
   std::vector<std::string> aux_state_names_;
   Eigen::VectorXd aux_initial_state_;
+  int num_wheel_states_ = 0;
+  std::shared_ptr<const control::ControlSystem> control_;
+  std::vector<std::string> control_signal_names_, control_command_names_;
 };
 
 /// Compiles spec.sensors, spec.loads and spec.environment into *model (whose bodies are already
@@ -211,6 +230,10 @@ void CompileEnvironment(const ModelSpec& spec, Model* model, Diagnostics* diagno
 /// Compiles spec.wheels into *model (after CompileEnvironment: wheels sit at sensors) and appends
 /// their auxiliary states. core/model/compile_wheels.cc.
 void CompileWheels(const ModelSpec& spec, Model* model, Diagnostics* diagnostics);
+
+/// Compiles spec.controllers against the model's signals and commands (after CompileWheels) and
+/// appends their continuous states. core/model/compile_controllers.cc.
+void CompileControllers(const ModelSpec& spec, Model* model, Diagnostics* diagnostics);
 
 /// The spec with every `inertia_in_body: false` wheel's mass and locked inertia added to its
 /// (rigid) body's mass properties, so that the body data hold the locked wheel (report practice).

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/control/controller_spec.h"
 #include "core/kinematics/rotation.h"
 #include "core/model/diagnostics.h"
 
@@ -266,6 +267,7 @@ struct ModelSpec {
   std::vector<LoadSpec> loads;
   EnvironmentSpec environment;
   std::vector<WheelSpec> wheels;
+  std::vector<control::ControllerSpec> controllers;  ///< core/control/controller_spec.h
 };
 
 /// Names of the six hinge coordinates, in storage order.

@@ -142,7 +142,7 @@ TEST(CliLinear, BadInputGivesNonZeroExitAndAMessage) {
   EXPECT_NE(RunCli("tf --ss " + Data("pd_closed_loop") + " --type III --input B --output B", &out), 0);
   EXPECT_NE(out.find("--type needs --partition"), std::string::npos) << out;
   EXPECT_NE(RunCli("eig " + Data("model.yaml"), &out), 0);
-  EXPECT_NE(out.find("not available yet"), std::string::npos) << out;
+  EXPECT_NE(out.find("cannot open"), std::string::npos) << out;  // no such model file
   const std::string bad = ScratchPath("bad_A.txt");
   std::ofstream(bad) << "1 2\n3\n";
   std::ofstream(ScratchPath("bad_B.txt")) << "1\n1\n";

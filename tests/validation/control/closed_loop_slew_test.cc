@@ -1,0 +1,76 @@
+// Controllers in the loop (CR-144020 eq. II-4) through the real CLI, against closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "validation/validation_util.h"
+
+namespace flexdyn::test {
+namespace {
+
+io::ResultsTable SimulateText(const std::string& name, const std::string& text) {
+  const std::string model = ScratchPath(name + ".yaml");
+  std::ofstream(model) << text;
+  const std::string csv = ScratchPath(name + ".csv");
+  std::string output;
+  EXPECT_EQ(RunCli("simulate " + model + " --out " + csv, &output), 0) << output;
+  Diagnostics diags;
+  std::optional<io::ResultsTable> table = io::ReadResultsCsv(csv, &diags);
+  if (!table) {
+    ADD_FAILURE() << diags.FormatAll() << "\n" << output;
+    return io::ResultsTable();
+  }
+  return *table;
+}
+
+// Reference: a bus turning about z only (I_z = 10 kg m^2 with the locked wheel, J_s = 0.5) with a
+// PD law on the wheel, T = kp (theta - theta_ref) + kd w. The bus obeys (I_z - J_s) theta'' = -T
+// (momentum_wheel_test's closed form), so theta follows the second-order step response with
+// wn^2 = kp/(I_z - J_s), 2 zeta wn = kd/(I_z - J_s) exactly (the equations are linear here).
+// The angle is measured by a sensor relative to a marker on a body fixed to the ground.
+TEST(ClosedLoopControl, WheelPdSlewMatchesSecondOrderStepResponse) {
+  const double I = 10.0 - 0.5, kp = 2.0, kd = 4.0, theta_ref = 0.3;
+  const io::ResultsTable r = SimulateText("pd_slew", R"(
+flexdyn_model: 1
+name: pd_slew
+simulation: {t_end: 30 s, output_step: 0.1 s, rtol: 1e-11, atol: 1e-13}
+bodies:
+  - {name: bus, mass: 50 kg, inertia: {xx: 12, yy: 11, zz: 10}}
+  - {name: ground, mass: 1 kg, inertia: {xx: 1, yy: 1, zz: 1}}
+hinges:
+  - {name: pivot, p: {body: inertial}, q: {body: bus}, type: revolute, axis: 3}
+  - {name: anchor, p: {body: inertial}, q: {body: ground}, type: fixed}
+sensors:
+  - {name: marker, body: ground, position: [0, 0, 0]}
+  - {name: st, body: bus, position: [0, 0, 0], relative_to: marker}
+  - {name: mount, body: bus, position: [0.3, 0, 0]}
+wheels:
+  - {name: rw, sensor: mount, spin_axis: n, spin_inertia: 0.5, transverse_inertia: 0.3}
+controllers:
+  - name: attitude
+    blocks:
+      - {name: ref, type: constant, value: 0.3}
+      - {name: err, type: sum, input: [sensor.st.rel_theta3, ref], signs: "+-"}
+      - {name: law, type: sum, input: [err, sensor.st.w_z], signs: [2, 4]}
+    outputs: {wheel.rw.torque: law}
+)");
+  ASSERT_GT(r.num_rows(), 100);
+  const double wn = std::sqrt(kp / I), zeta = kd / (2.0 * I * wn);
+  const double wd = wn * std::sqrt(1.0 - zeta * zeta);
+  const auto& t = r.column("t");
+  const auto& theta = r.column("hinge.pivot.theta3");
+  double worst = 0.0;
+  for (int i = 0; i < r.num_rows(); ++i) {
+    const double ref = theta_ref * (1.0 - std::exp(-zeta * wn * t[i]) *
+                                              (std::cos(wd * t[i]) + zeta * wn / wd * std::sin(wd * t[i])));
+    worst = std::max(worst, std::abs(theta[i] - ref));
+  }
+  std::printf("PD wheel slew: max |theta - closed form| = %.3e rad (final %.6f rad)\n", worst,
+              theta.back());
+  EXPECT_LT(worst, 1e-8);
+}
+
+}  // namespace
+}  // namespace flexdyn::test
