@@ -21,6 +21,7 @@
 #include "core/io/model_file_control.h"
 #include "core/io/model_file_environment.h"
 #include "core/io/units.h"
+#include "core/io/yaml_section_reader.h"
 
 namespace flexdyn::io {
 
@@ -35,109 +36,10 @@ constexpr int kMaxModalIntegralModes = 1000;
 // ---------------------------------------------------------------------------------------------
 // Small helpers
 
-std::string Join(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
-
-std::string Quote(const std::string& s) {
-  const std::string shown = s.size() > 40 ? s.substr(0, 37) + "..." : s;
-  return "'" + shown + "'";
-}
-
-std::string ListWords(const std::vector<std::string>& words) {
-  std::string all;
-  for (const std::string& w : words) all += (all.empty() ? "" : ", ") + w;
-  return all;
-}
-
-int EditDistance(const std::string& a, const std::string& b) {
-  std::vector<int> previous(b.size() + 1), current(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) previous[j] = static_cast<int>(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    current[0] = static_cast<int>(i);
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const int substitution = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitution});
-    }
-    std::swap(previous, current);
-  }
-  return previous[b.size()];
-}
-
-// The closest candidate to `word` if it is close enough to be a likely typo, else "".
-std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  int best_distance = 1 << 30;
-  for (const std::string& c : candidates) {
-    const int d = EditDistance(word, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  const int limit = std::max(2, static_cast<int>(word.size()) / 3);
-  if (best_distance <= limit) return best;
-  // An abbreviation or a near word: the one candidate sharing the longest prefix of at least
-  // 3 characters ("prism" -> "prismatic", "sine" -> "sinusoid").
-  size_t best_prefix = 0;
-  bool unique = false;
-  for (const std::string& c : candidates) {
-    size_t k = 0;
-    while (k < word.size() && k < c.size() && word[k] == c[k]) ++k;
-    if (k > best_prefix) {
-      best_prefix = k;
-      best = c;
-      unique = true;
-    } else if (k == best_prefix) {
-      unique = false;
-    }
-  }
-  return best_prefix >= 3 && unique ? best : "";
-}
-
-std::string DescribeNode(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return Quote(n.Scalar());
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a map";
-  }
-  return "something else";
-}
-
-bool IsValidName(const std::string& name) {
-  if (name.empty()) return false;
-  const unsigned char first = static_cast<unsigned char>(name[0]);
-  if (!(std::isalpha(first) || first == '_')) return false;
-  for (char c : name) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    if (!(std::isalnum(u) || c == '_' || c == '-')) return false;
-  }
-  return true;
-}
-
-// Shortest decimal text that reads back to exactly x (std::to_chars, locale-independent).
-std::string FormatNumber(double x) {
-  char buffer[64];
-  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof(buffer), x);
-  return std::string(buffer, r.ptr);
-}
-
 bool IsAngleCoordinate(int i) { return i < 3; }
 Dimension CoordinateDimension(int i) { return IsAngleCoordinate(i) ? kAngle : kLength; }
 Dimension GeneralizedForceDimension(int i) { return IsAngleCoordinate(i) ? kTorque : kForce; }
 
-// ---------------------------------------------------------------------------------------------
-// A YAML value together with where it is and its field path.
-
-struct Item {
-  YAML::Node node;
-  SourceLoc loc;
-  std::string field;
-
-  bool IsNull() const { return !node.IsDefined() || node.IsNull(); }
-};
 
 class Reader;
 
@@ -165,109 +67,30 @@ class MapFields {
   std::vector<std::string> order_;
 };
 
-class Reader {
+class Reader : public SectionReader {
  public:
-  Reader(std::string file, Diagnostics* diagnostics)
-      : file_(std::move(file)), diagnostics_(diagnostics) {}
+  Reader(std::string file, Diagnostics* diagnostics) : SectionReader(std::move(file), diagnostics) {}
 
   const std::string& file() const { return file_; }
 
+  using SectionReader::Error;
+  using SectionReader::Loc;
   SourceLoc Loc(const YAML::Mark& mark) const {
     if (mark.is_null() || mark.line < 0) return SourceLoc{file_, 0, 0};
     return SourceLoc{file_, mark.line + 1, mark.column + 1};
   }
-  Item Child(const YAML::Node& node, const std::string& field) const {
-    return Item{node, Loc(node.Mark()), field};
-  }
-
   void Error(const SourceLoc& loc, const std::string& field, const std::string& message,
              const std::string& hint = "") {
-    diagnostics_->Error(loc, field, message, hint);
+    diags_->Error(loc, field, message, hint);
   }
-  void Error(const Item& item, const std::string& message, const std::string& hint = "") {
-    diagnostics_->Error(item.loc, item.field, message, hint);
-  }
-  void Warning(const Item& item, const std::string& message, const std::string& hint = "") {
-    diagnostics_->Warning(item.loc, item.field, message, hint);
-  }
-  Diagnostics* diagnostics() { return diagnostics_; }
+  Diagnostics* diagnostics() { return diags_; }
 
   // --- scalars ---------------------------------------------------------------------------
-
-  bool ExpectScalar(const Item& item, const std::string& expected) {
-    if (item.IsNull()) {
-      Error(item, "value missing: expected " + expected, "write the value after the ':'");
-      return false;
-    }
-    if (!item.node.IsScalar()) {
-      Error(item, "expected " + expected + ", got " + DescribeNode(item.node),
-            item.node.IsSequence() ? "write a single value, not a list"
-                                   : "write a single value, not a map");
-      return false;
-    }
-    return true;
-  }
-
-  bool Quantity(const Item& item, const Dimension& dimension, double* value) {
-    if (!ExpectScalar(item, DescribeDimension(dimension))) return false;
-    std::string error, hint;
-    if (!ParseQuantity(item.node.Scalar(), dimension, value, &error, &hint)) {
-      Error(item, error, hint);
-      return false;
-    }
-    return true;
-  }
-
-  bool Integer(const Item& item, int* value) {
-    if (!ExpectScalar(item, "an integer")) return false;
-    const std::string& s = item.node.Scalar();
-    const char* first = s.data();
-    const char* last = first + s.size();
-    if (first < last && *first == '+') ++first;
-    int v = 0;
-    const std::from_chars_result r = std::from_chars(first, last, v);
-    if (first == last || r.ec != std::errc() || r.ptr != last) {
-      Error(item, "expected an integer, got " + Quote(s), "write a whole number such as 3");
-      return false;
-    }
-    *value = v;
-    return true;
-  }
 
   bool String(const Item& item, std::string* value) {
     if (!ExpectScalar(item, "a string")) return false;
     *value = item.node.Scalar();
     return true;
-  }
-
-  bool Bool(const Item& item, bool* value) {
-    if (!ExpectScalar(item, "true or false")) return false;
-    std::string s = item.node.Scalar();
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (s == "true" || s == "yes" || s == "on") {
-      *value = true;
-      return true;
-    }
-    if (s == "false" || s == "no" || s == "off") {
-      *value = false;
-      return true;
-    }
-    Error(item, "expected true or false, got " + Quote(item.node.Scalar()));
-    return false;
-  }
-
-  // One of `choices`; reports "did you mean" for a typo.
-  bool Choice(const Item& item, const std::vector<std::string>& choices, std::string* value) {
-    if (!ExpectScalar(item, "one of " + ListWords(choices))) return false;
-    const std::string s = item.node.Scalar();
-    if (std::find(choices.begin(), choices.end(), s) != choices.end()) {
-      *value = s;
-      return true;
-    }
-    const std::string guess = ClosestMatch(s, choices);
-    Error(item, "unknown value " + Quote(s) + "; expected one of " + ListWords(choices),
-          guess.empty() ? "" : "did you mean '" + guess + "'?");
-    return false;
   }
 
   // --- lists and matrices ----------------------------------------------------------------
@@ -329,74 +152,12 @@ class Reader {
     return true;
   }
 
-  // {file: path}: reads a side file. *origin is " 'path'" for messages.
-  bool SideFile(const Item& item, Eigen::MatrixXd* value, std::string* origin) {
-    MapFields fields(this, item, {"file"}, "a side-file reference {file: path}");
-    if (!fields.ok()) return false;
-    const Item* file = fields.Find("file");
-    if (file == nullptr) {
-      Error(item, "side-file reference has no 'file' key", "write {file: name.csv}");
-      return false;
-    }
-    std::string path;
-    if (!String(*file, &path)) return false;
-    *origin = " " + Quote(path);
-    const int before = diagnostics_->num_errors();
-    *value = ReadMatrixFile(path, diagnostics_, file->loc, item.field);
-    return diagnostics_->num_errors() == before;
-  }
-
   // A matrix given inline as a list of rows [[..], [..]], or as {file: path}. Inline entries may
   // carry units of `dimension`; side files are plain SI numbers. *origin is set for messages.
   bool Matrix(const Item& item, const Dimension& dimension, Eigen::MatrixXd* value,
               std::string* origin) {
-    origin->clear();
-    if (item.node.IsMap()) {
-      if (!SideFile(item, value, origin)) return false;
-      *origin = " (from side file" + *origin + ")";
-      return true;
-    }
-    if (item.IsNull() || !item.node.IsSequence()) {
-      Error(item, "expected a matrix (a list of rows) or {file: path}, got " +
-                      DescribeNode(item.node),
-            "write [[a, b], [c, d]] or {file: name.csv}");
-      return false;
-    }
-    const size_t rows = item.node.size();
-    if (rows == 0) {
-      *value = Eigen::MatrixXd();
-      return true;
-    }
-    size_t cols = 0;
-    bool ok = true;
-    std::vector<std::vector<double>> data(rows);
-    for (size_t i = 0; i < rows; ++i) {
-      const Item row = Child(item.node[i], item.field + "[" + std::to_string(i) + "]");
-      if (!row.node.IsSequence()) {
-        Error(row, "expected a matrix row (a list of numbers), got " + DescribeNode(row.node),
-              "a matrix is a list of rows: [[a, b], [c, d]]");
-        ok = false;
-        continue;
-      }
-      if (i == 0) cols = row.node.size();
-      if (row.node.size() != cols) {
-        Error(row, "row has " + std::to_string(row.node.size()) + " entries, but row 0 has " +
-                       std::to_string(cols),
-              "every row of a matrix must have the same number of entries");
-        ok = false;
-        continue;
-      }
-      data[i].resize(cols);
-      for (size_t j = 0; j < cols; ++j) {
-        const Item element = Child(row.node[j], row.field + "[" + std::to_string(j) + "]");
-        ok = Quantity(element, dimension, &data[i][j]) && ok;
-      }
-    }
-    if (!ok) return false;
-    value->resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
-    for (size_t i = 0; i < rows; ++i)
-      for (size_t j = 0; j < cols; ++j) (*value)(i, j) = data[i][j];
-    return true;
+    auto element = [&](const Item& e, double* x) { return Quantity(e, dimension, x); };
+    return SectionReader::Matrix(item, element, value, origin);
   }
 
   bool CheckShape(const Item& item, const Eigen::MatrixXd& m, Eigen::Index rows,
@@ -518,60 +279,12 @@ class Reader {
   }
 
   // A map node check that tolerates an absent (optional) section.
-  bool ExpectMap(const Item& item, const std::string& what) {
-    if (item.node.IsMap()) return true;
-    Error(item, "expected " + what + ", got " + DescribeNode(item.node),
-          "write it as 'key: value' lines indented below, or {key: value, ...}");
-    return false;
-  }
-
- private:
-  std::string file_;
-  Diagnostics* diagnostics_;
 };
 
 MapFields::MapFields(Reader* reader, const Item& item, const std::vector<std::string>& allowed,
                      const std::string& what)
     : item_(item) {
-  if (!item.node.IsMap()) {
-    if (item.node.IsNull()) {
-      // An empty section ("damping:") is an empty map.
-      ok_ = true;
-      return;
-    }
-    reader->ExpectMap(item, what);
-    return;
-  }
-  ok_ = true;
-  for (auto it = item.node.begin(); it != item.node.end(); ++it) {
-    const YAML::Node key = it->first;  // by value: `it->` yields a temporary proxy
-    const SourceLoc key_loc = reader->Loc(key.Mark());
-    if (!key.IsScalar()) {
-      reader->Error(key_loc, item.field, "map keys must be plain words, got " + DescribeNode(key));
-      continue;
-    }
-    const std::string name = key.Scalar();
-    const std::string field = Join(item.field, name);
-    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-      const std::string guess = ClosestMatch(name, allowed);
-      reader->Error(key_loc, field, "unknown key " + Quote(name) + " in " + what,
-                    guess.empty() ? "allowed keys: " + ListWords(allowed)
-                                  : "did you mean '" + guess + "'?");
-      continue;
-    }
-    if (entries_.count(name) > 0) {
-      reader->Error(key_loc, field,
-                    "duplicate key " + Quote(name) + " (first given at line " +
-                        std::to_string(entries_[name].loc.line) + ")",
-                    "give each key once");
-      continue;
-    }
-    const YAML::Node value = it->second;
-    // Scalars are located at the value; sections (maps, lists) and empty values at their key.
-    SourceLoc loc = value.IsScalar() ? reader->Loc(value.Mark()) : key_loc;
-    entries_[name] = Item{value, loc, field};
-    order_.push_back(name);
-  }
+  ok_ = reader->MapEntries(item, allowed, what, &entries_, &order_);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -588,7 +301,7 @@ struct BodyInfo {
 class ModelReader {
  public:
   ModelReader(const std::string& file, Diagnostics* diagnostics)
-      : r_(file, diagnostics), diagnostics_(diagnostics) {}
+      : r_(file, diagnostics), diags_(diagnostics) {}
 
   ModelSpec Read(const std::string& text);
 
@@ -616,7 +329,7 @@ class ModelReader {
   }
 
   Reader r_;
-  Diagnostics* diagnostics_;
+  Diagnostics* diags_;
   ModelSpec spec_;
   std::map<std::string, BodyInfo> body_info_;
   std::map<std::string, int> hinge_lines_;  // hinge name -> line of first use
@@ -729,8 +442,8 @@ ModelSpec ModelReader::Read(const std::string& text) {
       spec_.hinges.push_back(std::move(hinge));
     }
   }
-  ReadEnvironmentSections(root, r_.file(), diagnostics_, &spec_);  // model_file_environment.cc
-  ReadControllerSection(root, r_.file(), diagnostics_, &spec_.controllers);  // model_file_control.cc
+  ReadEnvironmentSections(root, r_.file(), diags_, &spec_);  // model_file_environment.cc
+  ReadControllerSection(root, r_.file(), diags_, &spec_.controllers);  // model_file_control.cc
   return spec_;
 }
 
@@ -1259,7 +972,7 @@ void ModelReader::ReadGeometricStiffness(const Item& item, FlexibleSpec* flex) {
   GeometricStiffnessSpec& g = flex->geometric_stiffness;
   g.present = true;
   bool from_fe = false;
-  if (const Item* v = f.Find("from_fe")) r_.Bool(*v, &from_fe);
+  if (const Item* v = f.Find("from_fe")) r_.Boolean(*v, &from_fe);
   const bool any_case = f.keys().size() > (f.Has("from_fe") ? 1u : 0u);
   if (from_fe) {
     if (any_case) {

@@ -1,6 +1,5 @@
 // Reader and writer of the model-file section `controllers:` (docs/model-format.md
-// "controllers"). The small YAML helpers mirror those of model_file_environment.cc (which keeps
-// its own in an anonymous namespace): same messages, same field paths, same unit handling.
+// "controllers"), on the shared checked reads of core/io/yaml_section_reader.h.
 #include "core/io/model_file_control.h"
 
 #include <algorithm>
@@ -11,6 +10,7 @@
 
 #include "core/io/matrix_file.h"
 #include "core/io/units.h"
+#include "core/io/yaml_section_reader.h"
 
 namespace flexdyn::io {
 namespace {
@@ -23,70 +23,6 @@ using control::SignalRef;
 
 constexpr Dimension kPerTime{0, 0, -1, 0};  // 1/s
 
-std::string Quote(const std::string& s) {
-  return "'" + (s.size() > 40 ? s.substr(0, 37) + "..." : s) + "'";
-}
-
-std::string ListWords(const std::vector<std::string>& words) {
-  std::string all;
-  for (const std::string& w : words) all += (all.empty() ? "" : ", ") + w;
-  return all;
-}
-
-int EditDistance(const std::string& a, const std::string& b) {
-  std::vector<int> previous(b.size() + 1), current(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) previous[j] = static_cast<int>(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    current[0] = static_cast<int>(i);
-    for (size_t j = 1; j <= b.size(); ++j)
-      current[j] = std::min({previous[j] + 1, current[j - 1] + 1,
-                             previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    std::swap(previous, current);
-  }
-  return previous[b.size()];
-}
-
-std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  int best_distance = 1 << 30;
-  for (const std::string& c : candidates) {
-    const int d = EditDistance(word, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  return best_distance <= std::max(2, static_cast<int>(word.size()) / 3) ? best : "";
-}
-
-bool IsValidName(const std::string& name) {
-  if (name.empty()) return false;
-  if (!(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) return false;
-  for (char c : name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
-  return true;
-}
-
-std::string DescribeNode(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsScalar()) return Quote(n.Scalar());
-  if (n.IsSequence()) return "a list";
-  return "a map";
-}
-
-std::string FormatNumber(double x) {
-  if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
-  char buffer[64];
-  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof(buffer), x);
-  return std::string(buffer, r.ptr);
-}
-
-struct Item {
-  YAML::Node node;
-  SourceLoc loc;
-  std::string field;
-  bool IsNull() const { return !node.IsDefined() || node.IsNull(); }
-};
 
 // Keys of each block type besides name, type and input.
 const std::map<BlockType, std::vector<std::string>>& TypeKeys() {
@@ -139,92 +75,14 @@ const std::map<BlockType, std::vector<std::string>>& RequiredKeys() {
   return kKeys;
 }
 
-class ControllerReader {
+class ControllerReader : public SectionReader {
  public:
   ControllerReader(const std::string& file, Diagnostics* diagnostics)
-      : file_(file), diags_(diagnostics) {}
+      : SectionReader(file, diagnostics) {}
 
   void ReadControllers(const Item& item, std::vector<ControllerSpec>* out);
 
  private:
-  using Fields = std::map<std::string, Item>;
-
-  SourceLoc Loc(const YAML::Node& node) const {
-    const YAML::Mark mark = node.Mark();
-    if (mark.is_null() || mark.line < 0) return SourceLoc{file_, 0, 0};
-    return SourceLoc{file_, mark.line + 1, mark.column + 1};
-  }
-  Item Child(const YAML::Node& node, const std::string& field) const {
-    return Item{node, Loc(node), field};
-  }
-  void Error(const Item& item, const std::string& message, const std::string& hint = "") {
-    diags_->Error(item.loc, item.field, message, hint);
-  }
-
-  bool MapEntries(const Item& item, const std::vector<std::string>& allowed,
-                  const std::string& what, Fields* fields,
-                  std::vector<std::string>* order = nullptr) {
-    fields->clear();
-    if (item.IsNull()) return true;
-    if (!item.node.IsMap()) {
-      Error(item, "expected " + what + ", got " + DescribeNode(item.node),
-            "write it as 'key: value' lines indented below, or {key: value, ...}");
-      return false;
-    }
-    for (auto it = item.node.begin(); it != item.node.end(); ++it) {
-      const YAML::Node key = it->first;
-      const SourceLoc key_loc = Loc(key);
-      if (!key.IsScalar()) {
-        diags_->Error(key_loc, item.field, "map keys must be plain words, got " + DescribeNode(key));
-        continue;
-      }
-      const std::string name = key.Scalar();
-      const std::string field = item.field.empty() ? name : item.field + "." + name;
-      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-        const std::string guess = ClosestMatch(name, allowed);
-        diags_->Error(key_loc, field, "unknown key " + Quote(name) + " in " + what,
-                      guess.empty() ? "allowed keys: " + ListWords(allowed)
-                                    : "did you mean '" + guess + "'?");
-        continue;
-      }
-      if (fields->count(name)) {
-        diags_->Error(key_loc, field,
-                      "duplicate key " + Quote(name) + " (first given at line " +
-                          std::to_string((*fields)[name].loc.line) + ")",
-                      "give each key once");
-        continue;
-      }
-      const YAML::Node value = it->second;
-      (*fields)[name] = Item{value, value.IsScalar() ? Loc(value) : key_loc, field};
-      if (order != nullptr) order->push_back(name);
-    }
-    return true;
-  }
-  static const Item* Find(const Fields& f, const std::string& key) {
-    auto it = f.find(key);
-    return it == f.end() ? nullptr : &it->second;
-  }
-
-  bool ExpectScalar(const Item& item, const std::string& expected) {
-    if (item.IsNull()) {
-      Error(item, "value missing: expected " + expected, "write the value after the ':'");
-      return false;
-    }
-    if (!item.node.IsScalar()) {
-      Error(item, "expected " + expected + ", got " + DescribeNode(item.node));
-      return false;
-    }
-    return true;
-  }
-  bool Quantity(const Item& item, const Dimension& dimension, double* value) {
-    if (!ExpectScalar(item, DescribeDimension(dimension))) return false;
-    std::string error, hint;
-    if (!ParseQuantity(item.node.Scalar(), dimension, value, &error, &hint)) {
-      Error(item, error, hint);
-      return false;
-    }
-    return true;
-  }
   // A signal-valued number: plain (SI) or "<number> <unit>" of any dimension (control signals
   // carry whatever unit they measure). With allow_inf, "inf", "-inf", ".inf", "-.inf" too.
   bool Any(const Item& item, double* value, bool allow_inf = false) {
@@ -257,43 +115,6 @@ class ControllerReader {
     Error(item, "expected a number, got " + Quote(s),
           allow_inf ? "write a number, '<number> <unit>' or -inf/inf" : "write a number or '<number> <unit>'");
     return false;
-  }
-  bool Integer(const Item& item, int* value) {
-    if (!ExpectScalar(item, "an integer")) return false;
-    const std::string& s = item.node.Scalar();
-    const char* first = s.data();
-    const char* last = first + s.size();
-    if (first < last && *first == '+') ++first;
-    int v = 0;
-    const std::from_chars_result r = std::from_chars(first, last, v);
-    if (first == last || r.ec != std::errc() || r.ptr != last) {
-      Error(item, "expected an integer, got " + Quote(s), "write a whole number such as 3");
-      return false;
-    }
-    *value = v;
-    return true;
-  }
-  bool Choice(const Item& item, const std::vector<std::string>& choices, std::string* value) {
-    if (!ExpectScalar(item, "one of " + ListWords(choices))) return false;
-    const std::string s = item.node.Scalar();
-    if (std::find(choices.begin(), choices.end(), s) != choices.end()) {
-      *value = s;
-      return true;
-    }
-    const std::string guess = ClosestMatch(s, choices);
-    Error(item, "unknown value " + Quote(s) + "; expected one of " + ListWords(choices),
-          guess.empty() ? "" : "did you mean '" + guess + "'?");
-    return false;
-  }
-  bool Name(const Item& item, const std::string& what, std::string* value) {
-    if (!ExpectScalar(item, "a name")) return false;
-    *value = item.node.Scalar();
-    if (!IsValidName(*value)) {
-      Error(item, what + " name " + Quote(*value) + " is not a valid name",
-            "use letters, digits, '_' and '-', starting with a letter or '_'");
-      return false;
-    }
-    return true;
   }
   // A list of numbers (any unit); a scalar counts as a list of one when allow_scalar.
   bool NumberList(const Item& item, bool allow_scalar, std::vector<double>* values,
@@ -337,44 +158,9 @@ class ControllerReader {
       *value = Eigen::MatrixXd::Constant(1, 1, v);
       return true;
     }
-    if (item.node.IsMap()) {
-      Fields f;
-      if (!MapEntries(item, {"file"}, "a side-file reference {file: path}", &f)) return false;
-      const Item* file = Find(f, "file");
-      if (file == nullptr) {
-        Error(item, "side-file reference has no 'file' key", "write {file: name.csv}");
-        return false;
-      }
-      if (!ExpectScalar(*file, "a file name")) return false;
-      const int before = diags_->num_errors();
-      Eigen::MatrixXd m = ReadMatrixFile(file->node.Scalar(), diags_, file->loc, item.field);
-      if (diags_->num_errors() != before) return false;
-      *value = m;
-      return true;
-    }
-    if (item.IsNull() || !item.node.IsSequence()) {
-      Error(item, "expected a matrix (a list of rows) or {file: path}, got " + DescribeNode(item.node));
-      return false;
-    }
-    const size_t r = item.node.size();
-    const size_t c = r > 0 && item.node[0].IsSequence() ? item.node[0].size() : 0;
-    Eigen::MatrixXd m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
-    bool ok = true;
-    for (size_t i = 0; i < r; ++i) {
-      const Item row = Child(item.node[i], item.field + "[" + std::to_string(i) + "]");
-      if (!row.node.IsSequence() || row.node.size() != c) {
-        Error(row, "expected a matrix row of " + std::to_string(c) + " numbers, got " +
-                       DescribeNode(row.node),
-              "a matrix is a list of rows of equal length: [[a, b], [c, d]]");
-        ok = false;
-        continue;
-      }
-      for (size_t j = 0; j < c; ++j)
-        ok = Any(Child(row.node[j], row.field + "[" + std::to_string(j) + "]"),
-                 &m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j))) && ok;
-    }
-    if (ok) *value = m;
-    return ok;
+    std::string origin;
+    auto element = [this](const Item& e, double* x) { return Any(e, x); };
+    return SectionReader::Matrix(item, element, value, &origin);
   }
   bool Ref(const Item& item, SignalRef* ref) {
     if (!ExpectScalar(item, "a signal or block name")) return false;
@@ -393,8 +179,6 @@ class ControllerReader {
   void ReadFunction(const Item& item, SignalFunctionSpec* function);
   void ReadRoles(const Item& item, control::ControllerRolesSpec* roles);
 
-  std::string file_;
-  Diagnostics* diags_;
 };
 
 void ControllerReader::ReadControllers(const Item& item, std::vector<ControllerSpec>* out) {

@@ -1,7 +1,6 @@
 // Reader and writer of the model-file sections `sensors:`, `loads:` and `environment:`
-// (docs/model-format.md "sensors", "loads", "environment"). The small YAML helpers below mirror
-// those of model_file.cc (which keeps its own in an anonymous namespace): same messages, same
-// field paths, same unit handling through core/io/units.h.
+// (docs/model-format.md "sensors", "loads", "environment", "wheels"), on the shared checked reads
+// of core/io/yaml_section_reader.h.
 #include "core/io/model_file_environment.h"
 
 #include <algorithm>
@@ -12,6 +11,7 @@
 
 #include "core/io/matrix_file.h"
 #include "core/io/units.h"
+#include "core/io/yaml_section_reader.h"
 #include "core/kinematics/rotation.h"
 
 namespace flexdyn::io {
@@ -20,70 +20,6 @@ namespace {
 constexpr Dimension kAcceleration{1, 0, -2, 0};          // m/s^2
 constexpr Dimension kGravitationalParameter{3, 0, -2, 0};  // m^3/s^2
 
-std::string Quote(const std::string& s) {
-  return "'" + (s.size() > 40 ? s.substr(0, 37) + "..." : s) + "'";
-}
-
-std::string ListWords(const std::vector<std::string>& words) {
-  std::string all;
-  for (const std::string& w : words) all += (all.empty() ? "" : ", ") + w;
-  return all;
-}
-
-int EditDistance(const std::string& a, const std::string& b) {
-  std::vector<int> previous(b.size() + 1), current(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) previous[j] = static_cast<int>(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    current[0] = static_cast<int>(i);
-    for (size_t j = 1; j <= b.size(); ++j)
-      current[j] = std::min({previous[j] + 1, current[j - 1] + 1,
-                             previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    std::swap(previous, current);
-  }
-  return previous[b.size()];
-}
-
-std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  int best_distance = 1 << 30;
-  for (const std::string& c : candidates) {
-    const int d = EditDistance(word, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  return best_distance <= std::max(2, static_cast<int>(word.size()) / 3) ? best : "";
-}
-
-bool IsValidName(const std::string& name) {
-  if (name.empty()) return false;
-  if (!(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) return false;
-  for (char c : name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
-  return true;
-}
-
-std::string DescribeNode(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsScalar()) return Quote(n.Scalar());
-  if (n.IsSequence()) return "a list";
-  return "a map";
-}
-
-std::string FormatNumber(double x) {
-  char buffer[64];
-  const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof(buffer), x);
-  return std::string(buffer, r.ptr);
-}
-
-// A YAML value with its location and field path.
-struct Item {
-  YAML::Node node;
-  SourceLoc loc;
-  std::string field;
-  bool IsNull() const { return !node.IsDefined() || node.IsNull(); }
-};
 
 // Mode and node counts of the bodies read so far.
 struct BodyInfo {
@@ -94,10 +30,10 @@ struct BodyInfo {
   bool finite_element = false;
 };
 
-class EnvironmentReader {
+class EnvironmentReader : public SectionReader {
  public:
   EnvironmentReader(const std::string& file, Diagnostics* diagnostics, ModelSpec* spec)
-      : file_(file), diags_(diagnostics), spec_(spec) {
+      : SectionReader(file, diagnostics), spec_(spec) {
     for (size_t i = 0; i < spec->bodies.size(); ++i) {
       const BodySpec& b = spec->bodies[i];
       if (b.name.empty() || body_info_.count(b.name)) continue;
@@ -120,125 +56,7 @@ class EnvironmentReader {
   void ReadWheels(const Item& item);
 
  private:
-  using Fields = std::map<std::string, Item>;
 
-  SourceLoc Loc(const YAML::Node& node) const {
-    const YAML::Mark mark = node.Mark();
-    if (mark.is_null() || mark.line < 0) return SourceLoc{file_, 0, 0};
-    return SourceLoc{file_, mark.line + 1, mark.column + 1};
-  }
-  Item Child(const YAML::Node& node, const std::string& field) const {
-    return Item{node, Loc(node), field};
-  }
-  void Error(const Item& item, const std::string& message, const std::string& hint = "") {
-    diags_->Error(item.loc, item.field, message, hint);
-  }
-  void Warning(const Item& item, const std::string& message, const std::string& hint = "") {
-    diags_->Warning(item.loc, item.field, message, hint);
-  }
-
-  // The entries of a map, checked against `allowed` (unknown and duplicate keys are errors).
-  // An empty value is an empty map. Returns false if the item is not a map.
-  bool MapEntries(const Item& item, const std::vector<std::string>& allowed,
-                  const std::string& what, Fields* fields, std::vector<std::string>* order = nullptr) {
-    fields->clear();
-    if (item.IsNull()) return true;
-    if (!item.node.IsMap()) {
-      Error(item, "expected " + what + ", got " + DescribeNode(item.node),
-            "write it as 'key: value' lines indented below, or {key: value, ...}");
-      return false;
-    }
-    for (auto it = item.node.begin(); it != item.node.end(); ++it) {
-      const YAML::Node key = it->first;
-      const SourceLoc key_loc = Loc(key);
-      if (!key.IsScalar()) {
-        diags_->Error(key_loc, item.field, "map keys must be plain words, got " + DescribeNode(key));
-        continue;
-      }
-      const std::string name = key.Scalar();
-      const std::string field = item.field.empty() ? name : item.field + "." + name;
-      if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-        const std::string guess = ClosestMatch(name, allowed);
-        diags_->Error(key_loc, field, "unknown key " + Quote(name) + " in " + what,
-                      guess.empty() ? "allowed keys: " + ListWords(allowed)
-                                    : "did you mean '" + guess + "'?");
-        continue;
-      }
-      if (fields->count(name)) {
-        diags_->Error(key_loc, field,
-                      "duplicate key " + Quote(name) + " (first given at line " +
-                          std::to_string((*fields)[name].loc.line) + ")",
-                      "give each key once");
-        continue;
-      }
-      const YAML::Node value = it->second;
-      (*fields)[name] = Item{value, value.IsScalar() ? Loc(value) : key_loc, field};
-      if (order != nullptr) order->push_back(name);
-    }
-    return true;
-  }
-  static const Item* Find(const Fields& f, const std::string& key) {
-    auto it = f.find(key);
-    return it == f.end() ? nullptr : &it->second;
-  }
-
-  bool ExpectScalar(const Item& item, const std::string& expected) {
-    if (item.IsNull()) {
-      Error(item, "value missing: expected " + expected, "write the value after the ':'");
-      return false;
-    }
-    if (!item.node.IsScalar()) {
-      Error(item, "expected " + expected + ", got " + DescribeNode(item.node));
-      return false;
-    }
-    return true;
-  }
-  bool Quantity(const Item& item, const Dimension& dimension, double* value) {
-    if (!ExpectScalar(item, DescribeDimension(dimension))) return false;
-    std::string error, hint;
-    if (!ParseQuantity(item.node.Scalar(), dimension, value, &error, &hint)) {
-      Error(item, error, hint);
-      return false;
-    }
-    return true;
-  }
-  bool Integer(const Item& item, int* value) {
-    if (!ExpectScalar(item, "an integer")) return false;
-    const std::string& s = item.node.Scalar();
-    const char* first = s.data();
-    const char* last = first + s.size();
-    if (first < last && *first == '+') ++first;
-    int v = 0;
-    const std::from_chars_result r = std::from_chars(first, last, v);
-    if (first == last || r.ec != std::errc() || r.ptr != last) {
-      Error(item, "expected an integer, got " + Quote(s), "write a whole number such as 3");
-      return false;
-    }
-    *value = v;
-    return true;
-  }
-  bool Choice(const Item& item, const std::vector<std::string>& choices, std::string* value) {
-    if (!ExpectScalar(item, "one of " + ListWords(choices))) return false;
-    const std::string s = item.node.Scalar();
-    if (std::find(choices.begin(), choices.end(), s) != choices.end()) {
-      *value = s;
-      return true;
-    }
-    const std::string guess = ClosestMatch(s, choices);
-    Error(item, "unknown value " + Quote(s) + "; expected one of " + ListWords(choices),
-          guess.empty() ? "" : "did you mean '" + guess + "'?");
-    return false;
-  }
-  bool Name(const Item& item, const std::string& what, std::string* value) {
-    if (!ExpectScalar(item, "a name")) return false;
-    *value = item.node.Scalar();
-    if (!IsValidName(*value)) {
-      Error(item, what + " name " + Quote(*value) + " is not a valid name",
-            "use letters, digits, '_' and '-', starting with a letter or '_'");
-      return false;
-    }
-    return true;
-  }
   bool Vector3(const Item& item, const Dimension& dimension, Eigen::Vector3d* value) {
     if (item.IsNull() || !item.node.IsSequence()) {
       Error(item, "expected a list of 3 numbers, got " + DescribeNode(item.node), "write [x, y, z]");
@@ -261,45 +79,8 @@ class EnvironmentReader {
   bool Matrix(const Item& item, int rows, int cols, const std::string& why, Eigen::MatrixXd* value) {
     Eigen::MatrixXd m;
     std::string origin;
-    if (item.node.IsMap()) {
-      Fields f;
-      if (!MapEntries(item, {"file"}, "a side-file reference {file: path}", &f)) return false;
-      const Item* file = Find(f, "file");
-      if (file == nullptr) {
-        Error(item, "side-file reference has no 'file' key", "write {file: name.csv}");
-        return false;
-      }
-      if (!ExpectScalar(*file, "a file name")) return false;
-      const int before = diags_->num_errors();
-      m = ReadMatrixFile(file->node.Scalar(), diags_, file->loc, item.field);
-      if (diags_->num_errors() != before) return false;
-      origin = " (from side file " + Quote(file->node.Scalar()) + ")";
-    } else {
-      if (item.IsNull() || !item.node.IsSequence()) {
-        Error(item, "expected a matrix (a list of rows) or {file: path}, got " +
-                        DescribeNode(item.node));
-        return false;
-      }
-      const size_t r = item.node.size();
-      size_t c = r > 0 && item.node[0].IsSequence() ? item.node[0].size() : 0;
-      m.resize(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
-      bool ok = true;
-      for (size_t i = 0; i < r; ++i) {
-        const Item row = Child(item.node[i], item.field + "[" + std::to_string(i) + "]");
-        if (!row.node.IsSequence() || row.node.size() != c) {
-          Error(row, "expected a matrix row of " + std::to_string(c) + " numbers, got " +
-                         DescribeNode(row.node),
-                "a matrix is a list of rows of equal length: [[a, b], [c, d]]");
-          ok = false;
-          continue;
-        }
-        for (size_t j = 0; j < c; ++j)
-          ok = Quantity(Child(row.node[j], row.field + "[" + std::to_string(j) + "]"),
-                        kDimensionless, &m(static_cast<Eigen::Index>(i),
-                                           static_cast<Eigen::Index>(j))) && ok;
-      }
-      if (!ok) return false;
-    }
+    auto element = [this](const Item& e, double* x) { return Quantity(e, kDimensionless, x); };
+    if (!SectionReader::Matrix(item, element, &m, &origin)) return false;
     if (m.rows() != rows || m.cols() != cols) {
       Error(item, "matrix is " + std::to_string(m.rows()) + " x " + std::to_string(m.cols()) +
                       origin + ", expected " + std::to_string(rows) + " x " +
@@ -320,15 +101,7 @@ class EnvironmentReader {
   void ReadTable(const Item& item, const Dimension& dimension, TimeFunctionSpec* function);
   void ReadCentralBody(const Item& item, CentralBodySpec* cb);
   void ReadWheel(const Item& item, WheelSpec* wheel);
-  bool Boolean(const Item& item, bool* value) {
-    std::string s;
-    if (!Choice(item, {"true", "false"}, &s)) return false;
-    *value = s == "true";
-    return true;
-  }
 
-  std::string file_;
-  Diagnostics* diags_;
   ModelSpec* spec_;
   std::map<std::string, BodyInfo> body_info_;
   std::vector<std::string> body_names_;
@@ -731,13 +504,8 @@ void EnvironmentReader::ReadTable(const Item& item, const Dimension& dimension,
                                   TimeFunctionSpec* function) {
   Eigen::MatrixXd m;
   if (item.node.IsMap()) {
-    Fields f;
-    if (!MapEntries(item, {"file"}, "a side-file reference {file: path}", &f)) return;
-    const Item* file = Find(f, "file");
-    if (file == nullptr || !ExpectScalar(*file, "a file name")) return;
-    const int before = diags_->num_errors();
-    m = ReadMatrixFile(file->node.Scalar(), diags_, file->loc, item.field);
-    if (diags_->num_errors() != before) return;
+    std::string origin;
+    if (!SideFile(item, &m, &origin)) return;
     if (m.cols() != 2) {
       Error(item, "table side file has " + std::to_string(m.cols()) + " columns, expected 2 (t, value)");
       return;

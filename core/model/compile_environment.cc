@@ -10,48 +10,6 @@
 namespace flexdyn {
 namespace {
 
-// h and sigma of a sensor point (CR-144020 eqs. II-75, II-76), as the hinge points do.
-void CompileSensorPoint(const ModelSpec& spec, const Model& model, int body,
-                        const HingePointSpec& ps, const std::string& field, HingePoint* point,
-                        Diagnostics* diags) {
-  point->body = body;
-  point->r_B = ps.position_B;
-  point->R_BP0 = ps.R_BP0;
-  const int n = model.body(body).num_modes;
-  point->h.setZero(3, n);
-  point->sigma.setZero(3, n);
-  if (n == 0) return;
-  const BodySpec& bs = spec.bodies[body];
-  if (ps.fe_node >= 0) {
-    const Eigen::MatrixXd& phi = bs.flexible->fe.mode_shapes;
-    if (6 * ps.fe_node + 6 > phi.rows() || phi.cols() < n) {
-      diags->Error(ps.loc, field + ".fe_node", "FE node " + std::to_string(ps.fe_node) +
-                   " does not exist in body '" + bs.name + "'");
-      return;
-    }
-    point->h = phi.block(6 * ps.fe_node, 0, 3, n);
-    point->sigma = phi.block(6 * ps.fe_node + 3, 0, 3, n);
-    return;
-  }
-  if (ps.modal_translation.size() == 0 && ps.modal_rotation.size() == 0) {
-    diags->Note(ps.loc, field, "no modal amplitudes given on flexible body '" + bs.name +
-                "': the sensor is taken as not moving elastically");
-    return;
-  }
-  if (ps.modal_translation.size()) {
-    if (ps.modal_translation.rows() != 3 || ps.modal_translation.cols() != n)
-      diags->Error(ps.loc, field + ".modal_translation", "must be 3 x " + std::to_string(n));
-    else
-      point->h = ps.modal_translation;
-  }
-  if (ps.modal_rotation.size()) {
-    if (ps.modal_rotation.rows() != 3 || ps.modal_rotation.cols() != n)
-      diags->Error(ps.loc, field + ".modal_rotation", "must be 3 x " + std::to_string(n));
-    else
-      point->sigma = ps.modal_rotation;
-  }
-}
-
 bool IsRotation(const Eigen::Matrix3d& R) {
   return (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
          R.determinant() > 0.0;
@@ -92,7 +50,7 @@ void CompileEnvironment(const ModelSpec& spec, Model* model, Diagnostics* diags)
     }
     Sensor sensor;
     sensor.name = ss.name;
-    CompileSensorPoint(spec, M, it->second, ss.point, field, &sensor.point, diags);
+    CompileBodyPoint(spec, M, it->second, ss.point, field, &sensor.point, diags);
     sensor_index[ss.name] = static_cast<int>(M.sensors_.size());
     M.sensors_.push_back(sensor);
   }

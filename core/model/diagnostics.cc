@@ -1,5 +1,7 @@
 #include "core/model/diagnostics.h"
 
+#include <algorithm>
+#include <cctype>
 #include <sstream>
 
 namespace flexdyn {
@@ -46,6 +48,70 @@ std::string Diagnostics::FormatAll() const {
   std::string all;
   for (const Diagnostic& d : items_) all += Format(d) + "\n";
   return all;
+}
+
+std::string Quote(const std::string& s) {
+  const std::string shown = s.size() > 40 ? s.substr(0, 37) + "..." : s;
+  return "'" + shown + "'";
+}
+
+std::string ListWords(const std::vector<std::string>& words) {
+  std::string all;
+  for (const std::string& w : words) all += (all.empty() ? "" : ", ") + w;
+  return all;
+}
+
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<int> previous(b.size() + 1), current(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) previous[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    current[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const int substitution = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitution});
+    }
+    std::swap(previous, current);
+  }
+  return previous[b.size()];
+}
+
+std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  int best_distance = 1 << 30;
+  for (const std::string& c : candidates) {
+    const int d = EditDistance(word, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  const int limit = std::max(2, static_cast<int>(word.size()) / 3);
+  if (best_distance <= limit) return best;
+  size_t best_prefix = 0;
+  bool unique = false;
+  for (const std::string& c : candidates) {
+    size_t k = 0;
+    while (k < word.size() && k < c.size() && word[k] == c[k]) ++k;
+    if (k > best_prefix) {
+      best_prefix = k;
+      best = c;
+      unique = true;
+    } else if (k == best_prefix) {
+      unique = false;
+    }
+  }
+  return best_prefix >= 3 && unique ? best : "";
+}
+
+bool IsValidName(const std::string& name) {
+  if (name.empty()) return false;
+  const unsigned char first = static_cast<unsigned char>(name[0]);
+  if (!(std::isalpha(first) || first == '_')) return false;
+  for (char c : name) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (!(std::isalnum(u) || c == '_' || c == '-')) return false;
+  }
+  return true;
 }
 
 }  // namespace flexdyn

@@ -56,4 +56,18 @@ class Diagnostics {
   std::vector<Diagnostic> items_;
 };
 
+// Message helpers shared by every input reader.
+
+/// 'text' for messages (long values shortened).
+std::string Quote(const std::string& s);
+/// "a, b, c".
+std::string ListWords(const std::vector<std::string>& words);
+/// Levenshtein distance.
+int EditDistance(const std::string& a, const std::string& b);
+/// The candidate closest to `word` if it is a likely typo (small edit distance, or the one
+/// candidate sharing the longest prefix of at least 3 characters: "prism" -> "prismatic"), else "".
+std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates);
+/// Letters, digits, '_' and '-', starting with a letter or '_'.
+bool IsValidName(const std::string& name);
+
 }  // namespace flexdyn

@@ -101,6 +101,47 @@ std::vector<std::string> Model::state_names() const {
   return names;
 }
 
+void CompileBodyPoint(const ModelSpec& spec, const Model& model, int body,
+                      const HingePointSpec& ps, const std::string& field, HingePoint* point,
+                      Diagnostics* diags) {
+  point->body = body;
+  point->r_B = ps.position_B;
+  point->R_BP0 = ps.R_BP0;
+  const int n = body >= 0 ? model.body(body).num_modes : 0;
+  point->h.setZero(3, n);
+  point->sigma.setZero(3, n);
+  if (n == 0) return;
+  const BodySpec& bs = spec.bodies[body];
+  if (ps.fe_node >= 0) {
+    const Eigen::MatrixXd& phi = bs.flexible->fe.mode_shapes;
+    if (6 * ps.fe_node + 6 > phi.rows() || phi.cols() < n) {
+      diags->Error(ps.loc, field + ".fe_node", "FE node " + std::to_string(ps.fe_node) +
+                   " does not exist in body '" + bs.name + "'");
+      return;
+    }
+    point->h = phi.block(6 * ps.fe_node, 0, 3, n);
+    point->sigma = phi.block(6 * ps.fe_node + 3, 0, 3, n);
+    return;
+  }
+  if (ps.modal_translation.size() == 0 && ps.modal_rotation.size() == 0) {
+    diags->Note(ps.loc, field, "no modal amplitudes given on flexible body '" + bs.name +
+                "': the point is taken as not moving elastically");
+    return;
+  }
+  if (ps.modal_translation.size()) {
+    if (ps.modal_translation.rows() != 3 || ps.modal_translation.cols() != n)
+      diags->Error(ps.loc, field + ".modal_translation", "must be 3 x " + std::to_string(n));
+    else
+      point->h = ps.modal_translation;
+  }
+  if (ps.modal_rotation.size()) {
+    if (ps.modal_rotation.rows() != 3 || ps.modal_rotation.cols() != n)
+      diags->Error(ps.loc, field + ".modal_rotation", "must be 3 x " + std::to_string(n));
+    else
+      point->sigma = ps.modal_rotation;
+  }
+}
+
 std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOptions& options,
                                      Diagnostics* diags) {
   const int errors_before = diags->num_errors();
@@ -232,43 +273,9 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
   };
   auto compile_point = [&](const HingePointSpec& ps, int body, const std::string& field,
                            HingePoint* point) {
-    point->body = body;
-    point->r_B = ps.position_B;
-    point->R_BP0 = ps.R_BP0;
-    const int n = body >= 0 ? M.bodies_[body].num_modes : 0;
-    point->h.setZero(3, n);
-    point->sigma.setZero(3, n);
-    if (n == 0) return;
-    const BodySpec& bs = spec.bodies[body];
-    if (ps.fe_node >= 0) {
-      const Eigen::MatrixXd& phi = bs.flexible->fe.mode_shapes;
-      if (6 * ps.fe_node + 6 > phi.rows()) {
-        diags->Error(ps.loc, field + ".fe_node", "FE node " + std::to_string(ps.fe_node) +
-                     " does not exist in body '" + bs.name + "'");
-        return;
-      }
-      point->h = phi.block(6 * ps.fe_node, 0, 3, n);
-      point->sigma = phi.block(6 * ps.fe_node + 3, 0, 3, n);
-      return;
-    }
-    if (ps.modal_translation.size() == 0 && ps.modal_rotation.size() == 0) {
-      diags->Note(ps.loc, field, "no modal amplitudes given on flexible body '" + bs.name +
-                  "': the point is taken as not moving elastically");
-      return;
-    }
-    if (ps.modal_translation.size()) {
-      if (ps.modal_translation.rows() != 3 || ps.modal_translation.cols() != n)
-        diags->Error(ps.loc, field + ".modal_translation", "must be 3 x " + std::to_string(n));
-      else
-        point->h = ps.modal_translation;
-    }
-    if (ps.modal_rotation.size()) {
-      if (ps.modal_rotation.rows() != 3 || ps.modal_rotation.cols() != n)
-        diags->Error(ps.loc, field + ".modal_rotation", "must be 3 x " + std::to_string(n));
-      else
-        point->sigma = ps.modal_rotation;
-    }
+    CompileBodyPoint(spec, M, body, ps, field, point, diags);
   };
+
 
   for (size_t i = 0; i < spec.hinges.size(); ++i) {
     const HingeSpec& hs = spec.hinges[i];

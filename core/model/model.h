@@ -227,6 +227,13 @@ class Model {
 /// compiled); problems go to *diagnostics. Called by Compile().
 void CompileEnvironment(const ModelSpec& spec, Model* model, Diagnostics* diagnostics);
 
+/// A hinge or sensor point on body `body` (-1: the inertial frame): position, misalignment and
+/// the modal translation h and rotation sigma at the point (CR-144020 eqs. II-75, II-76), from
+/// the point's own amplitudes or its FE node. model's bodies must be compiled.
+void CompileBodyPoint(const ModelSpec& spec, const Model& model, int body,
+                      const HingePointSpec& ps, const std::string& field, HingePoint* point,
+                      Diagnostics* diagnostics);
+
 /// Compiles spec.wheels into *model (after CompileEnvironment: wheels sit at sensors) and appends
 /// their auxiliary states. core/model/compile_wheels.cc.
 void CompileWheels(const ModelSpec& spec, Model* model, Diagnostics* diagnostics);

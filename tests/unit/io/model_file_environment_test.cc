@@ -186,8 +186,9 @@ TEST(ModelFileEnvironment, RoundTripThroughFormatModelText) {
     }
     EXPECT_EQ(back.environment.uniform_gravity_N.has_value(),
               spec.environment.uniform_gravity_N.has_value());
-    if (spec.environment.uniform_gravity_N)
+    if (spec.environment.uniform_gravity_N) {
       EXPECT_EQ(*back.environment.uniform_gravity_N, *spec.environment.uniform_gravity_N);
+    }
     ASSERT_EQ(back.environment.central_body.has_value(), spec.environment.central_body.has_value());
     if (spec.environment.central_body) {
       const CentralBodySpec& a = *spec.environment.central_body;

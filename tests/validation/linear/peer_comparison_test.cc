@@ -230,7 +230,9 @@ TEST(PeerScipy, PolynomialRouteFailsOnLargeLightlyDampedSystemsWhereOursAgreesWi
       if (c.label == "chain40_x20") continue;  // ill-posed, see PeerOctave.PolesZerosGainsAgree
       EXPECT_GT(test::RootSetDistance(tf.zeros, peer), 1e-5) << c.label << ": SciPy's zeros are expected to be wrong";
       EXPECT_NEAR(tf.root_gain, 1.0, 1e-12) << c.label;  // c b = 1 for x1 (c A b) and v1 (c b)
-      if (c.label == "chain40_x1") EXPECT_LT(k, 1e-10) << "SciPy's gain is expected to be wrong";
+      if (c.label == "chain40_x1") {
+        EXPECT_LT(k, 1e-10) << "SciPy's gain is expected to be wrong";
+      }
       continue;
     }
     ExpectSameRoots(tf.zeros, peer, c.label + " scipy zeros");

@@ -1,0 +1,80 @@
+#pragma once
+// What every model-file reader shares (core/io/model_file.cc and its section readers
+// model_file_environment.cc, model_file_control.cc): a YAML value with its location and field path, and the checked reads of keys, scalars,
+// quantities with units and matrices (message helpers: core/model/diagnostics.h). One place, so every section words its diagnostics alike.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/io/units.h"
+#include "core/model/diagnostics.h"
+
+namespace flexdyn::io {
+
+/// "nothing", 'scalar', "a list" or "a map".
+std::string DescribeNode(const YAML::Node& n);
+/// Shortest decimal text that reads back to exactly x (locale-independent); .inf / -.inf.
+std::string FormatNumber(double x);
+
+/// A YAML value together with where it is and its field path.
+struct Item {
+  YAML::Node node;
+  SourceLoc loc;
+  std::string field;
+  bool IsNull() const { return !node.IsDefined() || node.IsNull(); }
+};
+
+/// Base of the section readers: checked reads that report to Diagnostics with file:line:col.
+class SectionReader {
+ public:
+  SectionReader(std::string file, Diagnostics* diagnostics)
+      : file_(std::move(file)), diags_(diagnostics) {}
+
+  using Fields = std::map<std::string, Item>;
+
+  SourceLoc Loc(const YAML::Node& node) const;
+  Item Child(const YAML::Node& node, const std::string& field) const {
+    return Item{node, Loc(node), field};
+  }
+  void Error(const Item& item, const std::string& message, const std::string& hint = "") {
+    diags_->Error(item.loc, item.field, message, hint);
+  }
+  void Warning(const Item& item, const std::string& message, const std::string& hint = "") {
+    diags_->Warning(item.loc, item.field, message, hint);
+  }
+
+  /// The entries of a map, checked against `allowed` (empty: any key); unknown and duplicate
+  /// keys are errors. An empty value is an empty map. False if the item is not a map.
+  bool MapEntries(const Item& item, const std::vector<std::string>& allowed,
+                  const std::string& what, Fields* fields, std::vector<std::string>* order = nullptr);
+  static const Item* Find(const Fields& f, const std::string& key) {
+    auto it = f.find(key);
+    return it == f.end() ? nullptr : &it->second;
+  }
+
+  bool ExpectScalar(const Item& item, const std::string& expected);
+  bool Quantity(const Item& item, const Dimension& dimension, double* value);
+  bool Integer(const Item& item, int* value);
+  /// true/false (also yes/no, on/off).
+  bool Boolean(const Item& item, bool* value);
+  /// One of `choices`; "did you mean" for a typo.
+  bool Choice(const Item& item, const std::vector<std::string>& choices, std::string* value);
+  bool Name(const Item& item, const std::string& what, std::string* value);
+  /// {file: path}: a side file of plain SI numbers (core/io/matrix_file.h). *origin = " 'path'".
+  bool SideFile(const Item& item, Eigen::MatrixXd* value, std::string* origin);
+  /// A matrix inline as a list of equally long rows (each entry read by `element`) or a side
+  /// file. *origin is " (from side file 'path')" or empty, for messages.
+  bool Matrix(const Item& item, const std::function<bool(const Item&, double*)>& element,
+              Eigen::MatrixXd* value, std::string* origin);
+
+ protected:
+  std::string file_;
+  Diagnostics* diags_;
+};
+
+}  // namespace flexdyn::io
