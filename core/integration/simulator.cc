@@ -207,27 +207,28 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
   double t = 0.0;
   for (long i = 1; i <= num_outputs; ++i) {
     const double t_out = std::min(options.t_end, static_cast<double>(i) * options.output_step);
+    // Integrate to t_out. CVODE's stop time is the next controller event (sample hit, PWM edge)
+    // or t_end, so output times are interpolated as usual and every event is landed on exactly:
+    // there the discrete states are updated and the integrator restarted.
     int flag = 0;
-    // Integrate to t_out through the controller events before it (stop, update, restart).
-    for (double t_event = next_event(t); t_event < t_out - 1e-12 * t_out && flag >= 0 && !ctx.cancelled;
-         t_event = next_event(t)) {
-      CVodeSetStopTime(mem, t_event);
-      flag = CVode(mem, t_event, nv, &t, CV_NORMAL);
+    while (flag >= 0 && !ctx.cancelled && status.ok) {
+      const double t_event = next_event(t);
+      const double t_stop = std::min(options.t_end, t_event);
+      CVodeSetStopTime(mem, t_stop);
+      flag = CVode(mem, std::min(t_out, t_stop), nv, &t, CV_NORMAL);
       if (flag < 0 || ctx.cancelled) break;
-      y = Eigen::Map<Eigen::VectorXd>(NV_DATA_S(nv), n);
-      status = discrete_update(t);
-      if (!status.ok) break;
-      CVodeReInit(mem, t, nv);
+      if (t_event <= t_out && t >= t_event) {
+        y = Eigen::Map<Eigen::VectorXd>(NV_DATA_S(nv), n);
+        status = discrete_update(t);
+        if (status.ok) CVodeReInit(mem, t, nv);
+      }
+      // At (or within round-off of) the output time: CVODE cannot restart to a t_out this close.
+      if (t >= t_out - 1e-12 * std::max(1.0, std::abs(t_out))) break;
     }
     if (!status.ok) {
       result.status = RunStatus::kFailed;
       result.message = status.message;
       break;
-    }
-    const bool event_at_output = std::abs(next_event(t) - t_out) <= 1e-12 * t_out;
-    if (flag >= 0 && !ctx.cancelled) {
-      CVodeSetStopTime(mem, t_out);
-      flag = CVode(mem, t_out, nv, &t, CV_NORMAL);
     }
     if (ctx.cancelled) {
       result.status = RunStatus::kCancelled;
@@ -251,15 +252,6 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
       break;
     }
     history->AppendRow(OutputRow(model, t, y, ws, num_columns));
-    if (event_at_output) {  // a sample hit on the output time: the row shows the values before it
-      status = discrete_update(t);
-      if (!status.ok) {
-        result.status = RunStatus::kFailed;
-        result.message = status.message;
-        break;
-      }
-      CVodeReInit(mem, t, nv);
-    }
     if (observer != nullptr) {
       observer->OnProgress(t, options.t_end);
       if (observer->CancelRequested()) {

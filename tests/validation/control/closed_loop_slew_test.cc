@@ -72,5 +72,63 @@ controllers:
   EXPECT_LT(worst, 1e-8);
 }
 
+// Reference: the same bus under a sampled PD law (discrete_pid, T = 0.1 s, zero-order hold). With
+// the torque held between samples the bus is integrated exactly by hand:
+//   w+ = w - u T / I,  theta+ = theta + w T - u T^2 / (2 I),  u[k] = kp e[k] + kd (e[k] - e[k-1]) / T
+// (no derivative term at the first sample), e = theta - theta_ref. The simulator must stop at
+// every sample hit, update the held command and restart CVODE.
+TEST(ClosedLoopControl, SampledPdSlewMatchesExactZohRecurrence) {
+  const double I = 10.0 - 0.5, kp = 2.0, kd = 4.0, theta_ref = 0.3, T = 0.1;
+  const io::ResultsTable r = SimulateText("pd_slew_sampled", R"(
+flexdyn_model: 1
+name: pd_slew_sampled
+simulation: {t_end: 20 s, output_step: 0.05 s, rtol: 1e-11, atol: 1e-13}
+bodies:
+  - {name: bus, mass: 50 kg, inertia: {xx: 12, yy: 11, zz: 10}}
+  - {name: ground, mass: 1 kg, inertia: {xx: 1, yy: 1, zz: 1}}
+hinges:
+  - {name: pivot, p: {body: inertial}, q: {body: bus}, type: revolute, axis: 3}
+  - {name: anchor, p: {body: inertial}, q: {body: ground}, type: fixed}
+sensors:
+  - {name: marker, body: ground, position: [0, 0, 0]}
+  - {name: st, body: bus, position: [0, 0, 0], relative_to: marker}
+  - {name: mount, body: bus, position: [0.3, 0, 0]}
+wheels:
+  - {name: rw, sensor: mount, spin_axis: n, spin_inertia: 0.5, transverse_inertia: 0.3}
+controllers:
+  - name: attitude
+    blocks:
+      - {name: ref, type: constant, value: 0.3}
+      - {name: err, type: sum, input: [sensor.st.rel_theta3, ref], signs: "+-"}
+      - {name: law, type: discrete_pid, input: err, kp: 2, kd: 4, sample_period: 0.1 s}
+    outputs: {wheel.rw.torque: law}
+)");
+  ASSERT_GT(r.num_rows(), 100);
+  const auto& t = r.column("t");
+  const auto& theta = r.column("hinge.pivot.theta3");
+  const auto& torque = r.column("wheel.rw.torque");
+  double th = 0.0, w = 0.0, e_prev = 0.0, worst = 0.0, worst_torque = 0.0;
+  int row = 0;
+  for (int k = 0; k * T <= t.back() + 1e-9; ++k) {
+    const double e = th - theta_ref;
+    const double u = kp * e + (k == 0 ? 0.0 : kd * (e - e_prev) / T);
+    e_prev = e;
+    // Rows inside [kT, (k+1)T): exact motion under the held torque u.
+    for (; row < r.num_rows() && t[row] < (k + 1) * T - 1e-9; ++row) {
+      const double s = t[row] - k * T;
+      worst = std::max(worst, std::abs(theta[row] - (th + w * s - u * s * s / (2.0 * I))));
+      // A row on a sample time shows the command just updated there.
+      worst_torque = std::max(worst_torque, std::abs(torque[row] - u));
+    }
+    th += w * T - u * T * T / (2.0 * I);
+    w -= u * T / I;
+  }
+  std::printf("sampled PD slew: max |theta - ZOH recurrence| = %.3e rad, command %.3e N m "
+              "(final theta %.6f rad)\n", worst, worst_torque, theta.back());
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_LT(worst_torque, 1e-7);
+  EXPECT_NEAR(theta.back(), theta_ref, 2e-3);
+}
+
 }  // namespace
 }  // namespace flexdyn::test
