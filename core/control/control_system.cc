@@ -61,55 +61,6 @@ struct ParsedRef {
   bool ok = false;
 };
 
-LoadFunctionSpec ToLoadFunction(const SignalFunctionSpec& f) {
-  using K = SignalFunctionSpec::Kind;
-  LoadFunctionSpec l;
-  switch (f.kind) {
-    case K::kConstant:
-      l.kind = LoadFunctionSpec::Kind::kConstant;
-      l.value = f.value;
-      break;
-    case K::kStep:
-      l.kind = LoadFunctionSpec::Kind::kStep;
-      l.time = f.time;
-      l.before = f.before;
-      l.after = f.after;
-      break;
-    case K::kPulseTrain:
-      l.kind = LoadFunctionSpec::Kind::kPulseTrain;
-      l.amplitude = f.amplitude;
-      l.start = f.start;
-      l.width = f.width;
-      l.period = f.period;
-      l.count = f.count;
-      break;
-    default: {
-      l.kind = LoadFunctionSpec::Kind::kTimeFunction;
-      TimeFunctionSpec& t = l.function;
-      if (f.kind == K::kRamp) {
-        t.kind = TimeFunctionSpec::Kind::kConstantRate;
-        t.value0 = f.value0;
-        t.rate = f.rate;
-      } else if (f.kind == K::kPolynomial) {
-        t.kind = TimeFunctionSpec::Kind::kPolynomial;
-        t.coefficients = f.coefficients;
-      } else if (f.kind == K::kSinusoid) {
-        t.kind = TimeFunctionSpec::Kind::kSinusoid;
-        t.offset = f.offset;
-        t.amplitude = f.amplitude;
-        t.frequency = f.frequency;
-        t.phase = f.phase;
-      } else {
-        t.kind = TimeFunctionSpec::Kind::kTable;
-        t.table_time = f.table_time;
-        t.table_value = f.table_value;
-      }
-      break;
-    }
-  }
-  return l;
-}
-
 }  // namespace
 
 struct ControlSystem::Impl {
@@ -723,7 +674,7 @@ void Compiler::CheckAndRealize(Block* b) {
     case BlockType::kFunction:
       b->feedthrough = false;
       try {
-        b->function = LoadFunction(ToLoadFunction(s.function));
+        b->function = LoadFunction(s.function);
       } catch (const std::exception& e) {
         err("function", e.what());
       }

@@ -21,26 +21,11 @@
 #include <vector>
 
 #include "core/model/diagnostics.h"
+#include "core/model/time_function_spec.h"
 
 namespace flexdyn::control {
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-/// A scalar function of time for `function` blocks; the same kinds and keys as the components of
-/// `loads:` (docs/model-format.md), evaluated by flexdyn::LoadFunction.
-struct SignalFunctionSpec {
-  enum class Kind { kConstant, kStep, kPulseTrain, kRamp, kPolynomial, kSinusoid, kTable };
-  Kind kind = Kind::kConstant;
-  double value = 0.0;                                           ///< constant
-  double time = 0.0, before = 0.0, after = 0.0;                 ///< step at `time` (s)
-  double amplitude = 0.0, start = 0.0, width = 0.0;             ///< pulse_train (s); sinusoid
-  double period = 0.0;                                          ///< pulse_train, s; 0 = one pulse
-  int count = 0;                                                ///< pulse_train; 0 = unlimited
-  double value0 = 0.0, rate = 0.0;                              ///< ramp: value0 + rate t
-  std::vector<double> coefficients;                             ///< polynomial, c_i per s^i
-  double offset = 0.0, frequency = 0.0, phase = 0.0;            ///< sinusoid (rad/s, rad)
-  std::vector<double> table_time, table_value;                  ///< table (cubic spline)
-};
 
 /// One input connection of a block, or the source of a command.
 struct SignalRef {
@@ -104,7 +89,7 @@ struct BlockSpec {
   Eigen::MatrixXd gain = Eigen::MatrixXd::Constant(1, 1, 1.0);  ///< gain: (1 x 1) or (p x m)
   std::vector<double> signs;                                     ///< sum: +1/-1 per input
   Eigen::VectorXd value;                                         ///< constant
-  SignalFunctionSpec function;                                   ///< function
+  LoadFunctionSpec function;                                     ///< function
   PidSpec pid;                                                   ///< pid, discrete_pid
   double lower = -kInfinity, upper = kInfinity;                  ///< saturation, deadband
   /// rate_limit: rising (> 0) and falling (> 0) rate limits, unit/s; tracking time constant, s.

@@ -21,7 +21,7 @@
 #include "core/io/model_file_control.h"
 #include "core/io/model_file_environment.h"
 #include "core/io/units.h"
-#include "core/io/yaml_section_reader.h"
+#include "core/io/yaml_section.h"
 
 namespace flexdyn::io {
 
@@ -1480,23 +1480,6 @@ void ModelReader::ReadPrescribed(const Item& item, int i, TimeFunctionSpec* func
 // ---------------------------------------------------------------------------------------------
 // Writer
 
-void EmitVector(YAML::Emitter& out, const Eigen::VectorXd& v) {
-  out << YAML::Flow << YAML::BeginSeq;
-  for (Eigen::Index i = 0; i < v.size(); ++i) out << FormatNumber(v(i));
-  out << YAML::EndSeq;
-}
-
-void EmitMatrix(YAML::Emitter& out, const Eigen::MatrixXd& m) {
-  if (m.rows() == 0) {
-    out << YAML::Flow << YAML::BeginSeq << YAML::EndSeq;
-    return;
-  }
-  const bool small = m.size() <= 9;
-  out << (small ? YAML::Flow : YAML::Block) << YAML::BeginSeq;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) EmitVector(out, m.row(i).transpose());
-  out << YAML::EndSeq;
-}
-
 bool IsDiagonal(const Eigen::MatrixXd& m) {
   for (Eigen::Index i = 0; i < m.rows(); ++i)
     for (Eigen::Index j = 0; j < m.cols(); ++j)
@@ -1573,10 +1556,6 @@ void EmitTable(YAML::Emitter& out, const std::vector<double>& x, const std::vect
         << YAML::EndSeq;
   }
   out << YAML::EndSeq;
-}
-
-void EmitNumber(YAML::Emitter& out, const char* key, double x) {
-  out << YAML::Key << key << YAML::Value << FormatNumber(x);
 }
 
 void EmitBody(YAML::Emitter& out, const BodySpec& body, SideFiles* side) {

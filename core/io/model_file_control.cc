@@ -1,5 +1,5 @@
 // Reader and writer of the model-file section `controllers:` (docs/model-format.md
-// "controllers"), on the shared checked reads of core/io/yaml_section_reader.h.
+// "controllers"), on the shared checked reads of core/io/yaml_section.h.
 #include "core/io/model_file_control.h"
 
 #include <algorithm>
@@ -10,7 +10,7 @@
 
 #include "core/io/matrix_file.h"
 #include "core/io/units.h"
-#include "core/io/yaml_section_reader.h"
+#include "core/io/yaml_section.h"
 
 namespace flexdyn::io {
 namespace {
@@ -18,7 +18,6 @@ namespace {
 using control::BlockSpec;
 using control::BlockType;
 using control::ControllerSpec;
-using control::SignalFunctionSpec;
 using control::SignalRef;
 
 constexpr Dimension kPerTime{0, 0, -1, 0};  // 1/s
@@ -83,46 +82,13 @@ class ControllerReader : public SectionReader {
   void ReadControllers(const Item& item, std::vector<ControllerSpec>* out);
 
  private:
-  // A signal-valued number: plain (SI) or "<number> <unit>" of any dimension (control signals
-  // carry whatever unit they measure). With allow_inf, "inf", "-inf", ".inf", "-.inf" too.
-  bool Any(const Item& item, double* value, bool allow_inf = false) {
-    if (!ExpectScalar(item, "a number")) return false;
-    const std::string s = item.node.Scalar();
-    if (allow_inf) {
-      if (s == "inf" || s == "+inf" || s == ".inf" || s == "+.inf" || s == ".Inf") {
-        *value = control::kInfinity;
-        return true;
-      }
-      if (s == "-inf" || s == "-.inf" || s == "-.Inf") {
-        *value = -control::kInfinity;
-        return true;
-      }
-    }
-    if (ParseNumber(s, value)) return true;
-    const size_t first = s.find_first_not_of(' ');
-    const size_t space = s.find(' ', first == std::string::npos ? 0 : first);
-    double number = 0.0, scale = 1.0;
-    Dimension dimension;
-    std::string error;
-    if (space != std::string::npos && ParseNumber(s.substr(0, space), &number)) {
-      if (ParseUnit(s.substr(space + 1), &scale, &dimension, &error)) {
-        *value = number * scale;
-        return true;
-      }
-      Error(item, error, "write a plain number (SI) or '<number> <unit>'");
-      return false;
-    }
-    Error(item, "expected a number, got " + Quote(s),
-          allow_inf ? "write a number, '<number> <unit>' or -inf/inf" : "write a number or '<number> <unit>'");
-    return false;
-  }
   // A list of numbers (any unit); a scalar counts as a list of one when allow_scalar.
   bool NumberList(const Item& item, bool allow_scalar, std::vector<double>* values,
                   bool allow_inf = false) {
     values->clear();
     if (allow_scalar && item.node.IsScalar()) {
       double v = 0.0;
-      if (!Any(item, &v, allow_inf)) return false;
+      if (!AnyQuantity(item, &v, allow_inf)) return false;
       values->push_back(v);
       return true;
     }
@@ -133,7 +99,7 @@ class ControllerReader : public SectionReader {
     bool ok = true;
     for (size_t i = 0; i < item.node.size(); ++i) {
       double v = 0.0;
-      ok = Any(Child(item.node[i], item.field + "[" + std::to_string(i) + "]"), &v, allow_inf) && ok;
+      ok = AnyQuantity(Child(item.node[i], item.field + "[" + std::to_string(i) + "]"), &v, allow_inf) && ok;
       values->push_back(v);
     }
     return ok;
@@ -154,12 +120,12 @@ class ControllerReader : public SectionReader {
   bool Matrix(const Item& item, Eigen::MatrixXd* value) {
     if (item.node.IsScalar()) {
       double v = 0.0;
-      if (!Any(item, &v)) return false;
+      if (!AnyQuantity(item, &v)) return false;
       *value = Eigen::MatrixXd::Constant(1, 1, v);
       return true;
     }
     std::string origin;
-    auto element = [this](const Item& e, double* x) { return Any(e, x); };
+    auto element = [this](const Item& e, double* x) { return AnyQuantity(e, x); };
     return SectionReader::Matrix(item, element, value, &origin);
   }
   bool Ref(const Item& item, SignalRef* ref) {
@@ -176,7 +142,6 @@ class ControllerReader : public SectionReader {
   void ReadController(const Item& item, ControllerSpec* controller);
   void ReadBlock(const Item& item, BlockSpec* block);
   void ReadInputs(const Item& item, bool plugin, BlockSpec* block);
-  void ReadFunction(const Item& item, SignalFunctionSpec* function);
   void ReadRoles(const Item& item, control::ControllerRolesSpec* roles);
 
 };
@@ -321,107 +286,6 @@ void ControllerReader::ReadInputs(const Item& item, bool plugin, BlockSpec* b) {
   if (Ref(item, &r)) b->inputs.push_back(r);
 }
 
-void ControllerReader::ReadFunction(const Item& item, SignalFunctionSpec* function) {
-  using Kind = SignalFunctionSpec::Kind;
-  if (item.node.IsScalar()) {
-    function->kind = Kind::kConstant;
-    Any(item, &function->value);
-    return;
-  }
-  const std::vector<std::string> all = {"type",   "value",  "time",     "before", "after",
-                                        "amplitude", "start", "width",  "period", "count",
-                                        "value0", "rate",   "coefficients", "offset",
-                                        "frequency", "phase", "table"};
-  Fields f;
-  if (!MapEntries(item, all, "a time function", &f)) return;
-  const Item* type = Find(f, "type");
-  if (type == nullptr) {
-    Error(item, "time function has no type",
-          "add 'type:' constant, step, pulse_train, ramp, polynomial, sinusoid or table");
-    return;
-  }
-  std::string kind;
-  if (!Choice(*type, {"constant", "step", "pulse_train", "ramp", "polynomial", "sinusoid", "table"}, &kind))
-    return;
-  std::vector<std::string> keys;
-  if (kind == "constant") keys = {"value"};
-  else if (kind == "step") keys = {"time", "before", "after"};
-  else if (kind == "pulse_train") keys = {"amplitude", "start", "width", "period", "count"};
-  else if (kind == "ramp") keys = {"value0", "rate"};
-  else if (kind == "polynomial") keys = {"coefficients"};
-  else if (kind == "sinusoid") keys = {"offset", "amplitude", "frequency", "phase"};
-  else keys = {"table"};
-  for (const auto& [key, value] : f) {
-    if (key == "type" || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
-    Error(value, "key '" + key + "' is not used by function type " + kind, "keys of " + kind + ": " + ListWords(keys));
-  }
-  auto any = [&](const char* key, double* v) {
-    if (const Item* i = Find(f, key)) Any(*i, v);
-  };
-  auto time = [&](const char* key, double* v) {
-    if (const Item* i = Find(f, key)) Quantity(*i, kTime, v);
-  };
-  auto require = [&](const char* key) {
-    if (Find(f, key) == nullptr) Error(item, "function type " + kind + " needs '" + key + "'");
-  };
-  if (kind == "constant") {
-    function->kind = Kind::kConstant;
-    require("value");
-    any("value", &function->value);
-  } else if (kind == "step") {
-    function->kind = Kind::kStep;
-    require("after");
-    time("time", &function->time);
-    any("before", &function->before);
-    any("after", &function->after);
-  } else if (kind == "pulse_train") {
-    function->kind = Kind::kPulseTrain;
-    require("amplitude");
-    require("width");
-    any("amplitude", &function->amplitude);
-    time("start", &function->start);
-    time("width", &function->width);
-    time("period", &function->period);
-    if (const Item* c = Find(f, "count")) Integer(*c, &function->count);
-    if (!(function->width > 0.0) && Find(f, "width")) Error(*Find(f, "width"), "pulse width must be positive");
-  } else if (kind == "ramp") {
-    function->kind = Kind::kRamp;
-    any("value0", &function->value0);
-    any("rate", &function->rate);
-  } else if (kind == "polynomial") {
-    function->kind = Kind::kPolynomial;
-    require("coefficients");
-    if (const Item* c = Find(f, "coefficients")) NumberList(*c, false, &function->coefficients);
-  } else if (kind == "sinusoid") {
-    function->kind = Kind::kSinusoid;
-    require("amplitude");
-    require("frequency");
-    any("offset", &function->offset);
-    any("amplitude", &function->amplitude);
-    if (const Item* i = Find(f, "frequency")) Quantity(*i, kAngularRate, &function->frequency);
-    if (const Item* i = Find(f, "phase")) Quantity(*i, kAngle, &function->phase);
-  } else {
-    function->kind = Kind::kTable;
-    require("table");
-    if (const Item* t = Find(f, "table")) {
-      Eigen::MatrixXd m;
-      if (!Matrix(*t, &m)) return;
-      if (m.cols() != 2 || m.rows() < 2) {
-        Error(*t, "a table is [[t0, v0], [t1, v1], ...] with at least 2 rows (got " +
-                      std::to_string(m.rows()) + " x " + std::to_string(m.cols()) + ")");
-        return;
-      }
-      for (Eigen::Index i = 1; i < m.rows(); ++i)
-        if (!(m(i, 0) > m(i - 1, 0))) {
-          Error(*t, "table times must increase strictly");
-          return;
-        }
-      function->table_time.assign(m.col(0).data(), m.col(0).data() + m.rows());
-      function->table_value.assign(m.col(1).data(), m.col(1).data() + m.rows());
-    }
-  }
-}
-
 void ControllerReader::ReadBlock(const Item& raw, BlockSpec* b) {
   Item item = raw;
   b->loc = item.loc;
@@ -465,7 +329,7 @@ void ControllerReader::ReadBlock(const Item& raw, BlockSpec* b) {
   if (const Item* in = Find(f, "input")) ReadInputs(*in, b->type == BlockType::kPlugin, b);
 
   auto any = [&](const char* key, double* v, bool allow_inf = false) {
-    if (const Item* i = Find(f, key)) Any(*i, v, allow_inf);
+    if (const Item* i = Find(f, key)) AnyQuantity(*i, v, allow_inf);
   };
   auto quantity = [&](const char* key, const Dimension& d, double* v) {
     if (const Item* i = Find(f, key)) Quantity(*i, d, v);
@@ -494,7 +358,7 @@ void ControllerReader::ReadBlock(const Item& raw, BlockSpec* b) {
       break;
     case BlockType::kConstant: vector("value", &b->value); break;
     case BlockType::kFunction:
-      if (const Item* fn = Find(f, "function")) ReadFunction(*fn, &b->function);
+      if (const Item* fn = Find(f, "function")) ReadTimeFunction(*fn, nullptr, "time function", &b->function);
       break;
     case BlockType::kPid:
     case BlockType::kDiscretePid: {
@@ -558,7 +422,7 @@ void ControllerReader::ReadBlock(const Item& raw, BlockSpec* b) {
         if (MapEntries(*p, {}, "plugin parameters (name: value)", &pf, &order))
           for (const std::string& key : order) {
             double v = 0.0;
-            if (Any(pf[key], &v)) b->parameters.emplace_back(key, v);
+            if (AnyQuantity(pf[key], &v)) b->parameters.emplace_back(key, v);
           }
       }
       break;
@@ -572,76 +436,7 @@ void ControllerReader::ReadBlock(const Item& raw, BlockSpec* b) {
 // Writer
 
 void EmitList(YAML::Emitter& out, const std::vector<double>& v) {
-  out << YAML::Flow << YAML::BeginSeq;
-  for (double x : v) out << FormatNumber(x);
-  out << YAML::EndSeq;
-}
-
-void EmitMatrix(YAML::Emitter& out, const Eigen::MatrixXd& m) {
-  out << YAML::Flow << YAML::BeginSeq;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    out << YAML::Flow << YAML::BeginSeq;
-    for (Eigen::Index j = 0; j < m.cols(); ++j) out << FormatNumber(m(i, j));
-    out << YAML::EndSeq;
-  }
-  out << YAML::EndSeq;
-}
-
-void EmitNumber(YAML::Emitter& out, const char* key, double x) {
-  out << YAML::Key << key << YAML::Value << FormatNumber(x);
-}
-
-void EmitFunction(YAML::Emitter& out, const SignalFunctionSpec& f) {
-  using Kind = SignalFunctionSpec::Kind;
-  if (f.kind == Kind::kConstant) {
-    out << FormatNumber(f.value);
-    return;
-  }
-  out << YAML::Flow << YAML::BeginMap;
-  switch (f.kind) {
-    case Kind::kConstant: break;
-    case Kind::kStep:
-      out << YAML::Key << "type" << YAML::Value << "step";
-      EmitNumber(out, "time", f.time);
-      EmitNumber(out, "before", f.before);
-      EmitNumber(out, "after", f.after);
-      break;
-    case Kind::kPulseTrain:
-      out << YAML::Key << "type" << YAML::Value << "pulse_train";
-      EmitNumber(out, "amplitude", f.amplitude);
-      EmitNumber(out, "start", f.start);
-      EmitNumber(out, "width", f.width);
-      EmitNumber(out, "period", f.period);
-      out << YAML::Key << "count" << YAML::Value << f.count;
-      break;
-    case Kind::kRamp:
-      out << YAML::Key << "type" << YAML::Value << "ramp";
-      EmitNumber(out, "value0", f.value0);
-      EmitNumber(out, "rate", f.rate);
-      break;
-    case Kind::kPolynomial:
-      out << YAML::Key << "type" << YAML::Value << "polynomial";
-      out << YAML::Key << "coefficients" << YAML::Value;
-      EmitList(out, f.coefficients);
-      break;
-    case Kind::kSinusoid:
-      out << YAML::Key << "type" << YAML::Value << "sinusoid";
-      EmitNumber(out, "offset", f.offset);
-      EmitNumber(out, "amplitude", f.amplitude);
-      EmitNumber(out, "frequency", f.frequency);
-      EmitNumber(out, "phase", f.phase);
-      break;
-    case Kind::kTable: {
-      out << YAML::Key << "type" << YAML::Value << "table";
-      out << YAML::Key << "table" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-      for (size_t i = 0; i < f.table_time.size() && i < f.table_value.size(); ++i)
-        out << YAML::Flow << YAML::BeginSeq << FormatNumber(f.table_time[i])
-            << FormatNumber(f.table_value[i]) << YAML::EndSeq;
-      out << YAML::EndSeq;
-      break;
-    }
-  }
-  out << YAML::EndMap;
+  EmitVector(out, Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
 }
 
 void EmitPid(YAML::Emitter& out, const control::PidSpec& p) {
@@ -707,7 +502,7 @@ void EmitBlock(YAML::Emitter& out, const BlockSpec& b) {
       break;
     case BlockType::kFunction:
       out << YAML::Key << "function" << YAML::Value;
-      EmitFunction(out, b.function);
+      EmitTimeFunction(out, b.function);
       break;
     case BlockType::kPid:
     case BlockType::kDiscretePid:

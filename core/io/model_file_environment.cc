@@ -1,6 +1,6 @@
 // Reader and writer of the model-file sections `sensors:`, `loads:` and `environment:`
 // (docs/model-format.md "sensors", "loads", "environment", "wheels"), on the shared checked reads
-// of core/io/yaml_section_reader.h.
+// of core/io/yaml_section.h.
 #include "core/io/model_file_environment.h"
 
 #include <algorithm>
@@ -11,7 +11,7 @@
 
 #include "core/io/matrix_file.h"
 #include "core/io/units.h"
-#include "core/io/yaml_section_reader.h"
+#include "core/io/yaml_section.h"
 #include "core/kinematics/rotation.h"
 
 namespace flexdyn::io {
@@ -97,8 +97,9 @@ class EnvironmentReader : public SectionReader {
   void ReadLoad(const Item& item, LoadSpec* load);
   void ReadComponents(const Item& item, const Dimension& dimension,
                       std::array<LoadFunctionSpec, 3>* components);
-  void ReadComponent(const Item& item, const Dimension& dimension, LoadFunctionSpec* function);
-  void ReadTable(const Item& item, const Dimension& dimension, TimeFunctionSpec* function);
+  void ReadComponent(const Item& item, const Dimension& dimension, LoadFunctionSpec* function) {
+    ReadTimeFunction(item, &dimension, "load component", function);
+  }
   void ReadCentralBody(const Item& item, CentralBodySpec* cb);
   void ReadWheel(const Item& item, WheelSpec* wheel);
 
@@ -389,161 +390,6 @@ void EnvironmentReader::ReadComponents(const Item& item, const Dimension& dimens
                   &(*components)[i]);
 }
 
-void EnvironmentReader::ReadComponent(const Item& item, const Dimension& dimension,
-                                      LoadFunctionSpec* function) {
-  using Kind = LoadFunctionSpec::Kind;
-  function->loc = item.loc;
-  function->function.loc = item.loc;
-  if (item.node.IsScalar()) {
-    function->kind = Kind::kConstant;
-    Quantity(item, dimension, &function->value);
-    return;
-  }
-  const std::vector<std::string> all = {"type",     "value",     "time",   "before", "after",
-                                        "amplitude", "start",    "width",  "period", "count",
-                                        "value0",   "rate",      "coefficients", "offset",
-                                        "frequency", "phase",    "table"};
-  Fields f;
-  std::vector<std::string> order;
-  if (!MapEntries(item, all, "a load component", &f, &order)) return;
-  const Item* type = Find(f, "type");
-  if (type == nullptr) {
-    Error(item, "load component has no type",
-          "add 'type:' constant, step, pulse_train, ramp, polynomial, sinusoid or table");
-    return;
-  }
-  std::string kind;
-  if (!Choice(*type, {"constant", "step", "pulse_train", "ramp", "polynomial", "sinusoid", "table"},
-              &kind))
-    return;
-  std::vector<std::string> keys;
-  if (kind == "constant") keys = {"value"};
-  else if (kind == "step") keys = {"time", "before", "after"};
-  else if (kind == "pulse_train") keys = {"amplitude", "start", "width", "period", "count"};
-  else if (kind == "ramp") keys = {"value0", "rate"};
-  else if (kind == "polynomial") keys = {"coefficients"};
-  else if (kind == "sinusoid") keys = {"offset", "amplitude", "frequency", "phase"};
-  else keys = {"table"};
-  for (const std::string& key : order) {
-    if (key == "type" || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
-    Error(*Find(f, key), "key '" + key + "' is not used by load type " + kind,
-          "keys of " + kind + ": " + ListWords(keys));
-  }
-  auto quantity = [&](const char* key, const Dimension& d, double* value) {
-    if (const Item* v = Find(f, key)) return Quantity(*v, d, value);
-    return false;
-  };
-  auto require = [&](const char* key) {
-    if (Find(f, key)) return;
-    Error(item, "load type " + kind + " needs '" + key + "'", "keys of " + kind + ": " + ListWords(keys));
-  };
-  TimeFunctionSpec& tf = function->function;
-  if (kind == "constant") {
-    function->kind = Kind::kConstant;
-    require("value");
-    quantity("value", dimension, &function->value);
-  } else if (kind == "step") {
-    function->kind = Kind::kStep;
-    require("after");
-    quantity("time", kTime, &function->time);
-    quantity("before", dimension, &function->before);
-    quantity("after", dimension, &function->after);
-  } else if (kind == "pulse_train") {
-    function->kind = Kind::kPulseTrain;
-    require("amplitude");
-    require("width");
-    quantity("amplitude", dimension, &function->amplitude);
-    quantity("start", kTime, &function->start);
-    if (quantity("width", kTime, &function->width) && !(function->width > 0.0))
-      Error(*Find(f, "width"), "pulse width must be positive");
-    if (quantity("period", kTime, &function->period) && function->period < 0.0)
-      Error(*Find(f, "period"), "period must not be negative", "0 means a single pulse");
-    if (const Item* c = Find(f, "count"))
-      if (Integer(*c, &function->count) && function->count < 0)
-        Error(*c, "count must not be negative", "0 means unlimited");
-    if (function->period > 0.0 && function->width > function->period)
-      Error(item, "pulse width is longer than the period");
-  } else if (kind == "ramp") {
-    function->kind = Kind::kTimeFunction;
-    tf.kind = TimeFunctionSpec::Kind::kConstantRate;
-    quantity("value0", dimension, &tf.value0);
-    quantity("rate", dimension / kTime, &tf.rate);
-  } else if (kind == "polynomial") {
-    function->kind = Kind::kTimeFunction;
-    tf.kind = TimeFunctionSpec::Kind::kPolynomial;
-    const Item* c = Find(f, "coefficients");
-    if (c == nullptr || !c->node.IsSequence() || c->node.size() == 0) {
-      Error(c ? *c : item, "polynomial needs a non-empty list of coefficients",
-            "write [c0, c1, ...] for c0 + c1 t + ...; c_k in the component's unit / s^k");
-      return;
-    }
-    for (size_t k = 0; k < c->node.size(); ++k) {
-      double value = 0.0;
-      Quantity(Child(c->node[k], c->field + "[" + std::to_string(k) + "]"),
-               dimension / kTime.Pow(static_cast<int>(k)), &value);
-      tf.coefficients.push_back(value);
-    }
-  } else if (kind == "sinusoid") {
-    function->kind = Kind::kTimeFunction;
-    tf.kind = TimeFunctionSpec::Kind::kSinusoid;
-    require("amplitude");
-    require("frequency");
-    quantity("offset", dimension, &tf.offset);
-    quantity("amplitude", dimension, &tf.amplitude);
-    quantity("frequency", kAngularRate, &tf.frequency);
-    quantity("phase", kAngle, &tf.phase);
-  } else {
-    function->kind = Kind::kTimeFunction;
-    tf.kind = TimeFunctionSpec::Kind::kTable;
-    if (const Item* t = Find(f, "table")) ReadTable(*t, dimension, &tf);
-    else require("table");
-  }
-}
-
-void EnvironmentReader::ReadTable(const Item& item, const Dimension& dimension,
-                                  TimeFunctionSpec* function) {
-  Eigen::MatrixXd m;
-  if (item.node.IsMap()) {
-    std::string origin;
-    if (!SideFile(item, &m, &origin)) return;
-    if (m.cols() != 2) {
-      Error(item, "table side file has " + std::to_string(m.cols()) + " columns, expected 2 (t, value)");
-      return;
-    }
-  } else {
-    if (item.IsNull() || !item.node.IsSequence()) {
-      Error(item, "expected a table [[t, value], ...], got " + DescribeNode(item.node));
-      return;
-    }
-    m.resize(static_cast<Eigen::Index>(item.node.size()), 2);
-    bool ok = true;
-    for (size_t i = 0; i < item.node.size(); ++i) {
-      const Item row = Child(item.node[i], item.field + "[" + std::to_string(i) + "]");
-      if (!row.node.IsSequence() || row.node.size() != 2) {
-        Error(row, "expected a pair [t, value], got " + DescribeNode(row.node));
-        ok = false;
-        continue;
-      }
-      ok = Quantity(Child(row.node[0], row.field + "[0]"), kTime, &m(i, 0)) && ok;
-      ok = Quantity(Child(row.node[1], row.field + "[1]"), dimension, &m(i, 1)) && ok;
-    }
-    if (!ok) return;
-  }
-  if (m.rows() < 2) {
-    Error(item, "table needs at least 2 rows, got " + std::to_string(m.rows()));
-    return;
-  }
-  for (Eigen::Index i = 1; i < m.rows(); ++i) {
-    if (!(m(i, 0) > m(i - 1, 0))) {
-      Error(item, "table times must increase strictly; row " + std::to_string(i) +
-                      " does not exceed row " + std::to_string(i - 1));
-      return;
-    }
-  }
-  function->table_time.assign(m.col(0).data(), m.col(0).data() + m.rows());
-  function->table_value.assign(m.col(1).data(), m.col(1).data() + m.rows());
-}
-
 // ---------------------------------------------------------------------------------------------
 // environment:
 
@@ -699,88 +545,10 @@ void EnvironmentReader::ReadWheel(const Item& raw_item, WheelSpec* wheel) {
 // ---------------------------------------------------------------------------------------------
 // Writer
 
-void EmitVector(YAML::Emitter& out, const Eigen::VectorXd& v) {
-  out << YAML::Flow << YAML::BeginSeq;
-  for (Eigen::Index i = 0; i < v.size(); ++i) out << FormatNumber(v(i));
-  out << YAML::EndSeq;
-}
-
-void EmitMatrix(YAML::Emitter& out, const Eigen::MatrixXd& m) {
-  out << YAML::Flow << YAML::BeginSeq;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) EmitVector(out, m.row(i).transpose());
-  out << YAML::EndSeq;
-}
-
-void EmitNumber(YAML::Emitter& out, const char* key, double x) {
-  out << YAML::Key << key << YAML::Value << FormatNumber(x);
-}
-
-void EmitComponent(YAML::Emitter& out, const LoadFunctionSpec& c) {
-  using Kind = LoadFunctionSpec::Kind;
-  if (c.kind == Kind::kConstant) {
-    out << FormatNumber(c.value);
-    return;
-  }
-  out << YAML::Flow << YAML::BeginMap;
-  switch (c.kind) {
-    case Kind::kConstant:
-      break;
-    case Kind::kStep:
-      out << YAML::Key << "type" << YAML::Value << "step";
-      EmitNumber(out, "time", c.time);
-      EmitNumber(out, "before", c.before);
-      EmitNumber(out, "after", c.after);
-      break;
-    case Kind::kPulseTrain:
-      out << YAML::Key << "type" << YAML::Value << "pulse_train";
-      EmitNumber(out, "amplitude", c.amplitude);
-      EmitNumber(out, "start", c.start);
-      EmitNumber(out, "width", c.width);
-      EmitNumber(out, "period", c.period);
-      out << YAML::Key << "count" << YAML::Value << c.count;
-      break;
-    case Kind::kTimeFunction: {
-      const TimeFunctionSpec& f = c.function;
-      switch (f.kind) {
-        case TimeFunctionSpec::Kind::kConstantRate:
-          out << YAML::Key << "type" << YAML::Value << "ramp";
-          EmitNumber(out, "value0", f.value0);
-          EmitNumber(out, "rate", f.rate);
-          break;
-        case TimeFunctionSpec::Kind::kPolynomial:
-          out << YAML::Key << "type" << YAML::Value << "polynomial";
-          out << YAML::Key << "coefficients" << YAML::Value;
-          EmitVector(out, Eigen::Map<const Eigen::VectorXd>(
-                              f.coefficients.data(), static_cast<Eigen::Index>(f.coefficients.size())));
-          break;
-        case TimeFunctionSpec::Kind::kSinusoid:
-          out << YAML::Key << "type" << YAML::Value << "sinusoid";
-          EmitNumber(out, "offset", f.offset);
-          EmitNumber(out, "amplitude", f.amplitude);
-          EmitNumber(out, "frequency", f.frequency);
-          EmitNumber(out, "phase", f.phase);
-          break;
-        case TimeFunctionSpec::Kind::kTable:
-        default: {
-          out << YAML::Key << "type" << YAML::Value << "table";
-          out << YAML::Key << "table" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-          for (size_t i = 0; i < f.table_time.size() && i < f.table_value.size(); ++i)
-            out << YAML::Flow << YAML::BeginSeq << FormatNumber(f.table_time[i])
-                << FormatNumber(f.table_value[i]) << YAML::EndSeq;
-          out << YAML::EndSeq;
-          break;
-        }
-      }
-      break;
-    }
-  }
-  out << YAML::EndMap;
-}
-
 void EmitComponents(YAML::Emitter& out, const char* key,
                     const std::array<LoadFunctionSpec, 3>& components) {
   out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (const LoadFunctionSpec& c : components) EmitComponent(out, c);
+  for (const LoadFunctionSpec& c : components) EmitTimeFunction(out, c);
   out << YAML::EndSeq;
 }
 
@@ -885,7 +653,7 @@ void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
       EmitNumber(out, "initial_speed", w.initial_speed);
       emit_if_set("initial_angle", w.initial_angle, d.initial_angle);
       out << YAML::Key << "torque" << YAML::Value;
-      EmitComponent(out, w.torque);
+      EmitTimeFunction(out, w.torque);
       emit_if_set("max_torque", w.max_torque, d.max_torque);
       emit_if_set("max_speed", w.max_speed, d.max_speed);
       emit_if_set("viscous_friction", w.viscous_friction, d.viscous_friction);

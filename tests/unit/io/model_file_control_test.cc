@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/io/model_file_control.h"
+#include "model_spec_compare.h"
 
 namespace flexdyn::io {
 namespace {
@@ -81,18 +82,7 @@ void ExpectSameBlock(const BlockSpec& a, const BlockSpec& b) {
   EXPECT_EQ(a.gain, b.gain);
   EXPECT_EQ(a.signs, b.signs);
   EXPECT_EQ(a.value, b.value);
-  const auto &f = a.function, &g = b.function;
-  EXPECT_EQ(f.kind, g.kind);
-  EXPECT_EQ(f.value, g.value);
-  EXPECT_EQ(f.time, g.time);
-  EXPECT_EQ(f.before, g.before);
-  EXPECT_EQ(f.after, g.after);
-  EXPECT_EQ(f.amplitude, g.amplitude);
-  EXPECT_EQ(f.frequency, g.frequency);
-  EXPECT_EQ(f.phase, g.phase);
-  EXPECT_EQ(f.offset, g.offset);
-  EXPECT_EQ(f.table_time, g.table_time);
-  EXPECT_EQ(f.table_value, g.table_value);
+  test::ExpectSameLoadFunction(a.name + ".function", a.function, b.function);
   EXPECT_EQ(a.pid.kp, b.pid.kp);
   EXPECT_EQ(a.pid.ki, b.pid.ki);
   EXPECT_EQ(a.pid.kd, b.pid.kd);
@@ -151,10 +141,10 @@ TEST(ModelFileControl, ReadsEveryBlockTypeInSI) {
   ASSERT_EQ(c.size(), 2u);
   const auto& b = c[0].blocks;
   ASSERT_EQ(b.size(), 20u);
-  EXPECT_EQ(b[0].function.kind, control::SignalFunctionSpec::Kind::kStep);
+  EXPECT_EQ(b[0].function.kind, LoadFunctionSpec::Kind::kStep);
   EXPECT_DOUBLE_EQ(b[0].function.after, 5 * M_PI / 180);
-  EXPECT_DOUBLE_EQ(b[1].function.frequency, 4 * M_PI);
-  EXPECT_EQ(b[2].function.table_value, (std::vector<double>{0, 2, 1}));
+  EXPECT_DOUBLE_EQ(b[1].function.function.frequency, 4 * M_PI);
+  EXPECT_EQ(b[2].function.function.table_value, (std::vector<double>{0, 2, 1}));
   EXPECT_DOUBLE_EQ(b[3].value(2), 3 * M_PI / 180);
   EXPECT_EQ(b[4].signs, (std::vector<double>{1, -1}));
   EXPECT_EQ(b[4].inputs[1].name, "sensor.st.lvlh_theta2");

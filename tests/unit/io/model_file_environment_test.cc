@@ -13,6 +13,7 @@
 
 #include "core/io/model_file.h"
 #include "core/model/model.h"
+#include "model_spec_compare.h"
 
 namespace flexdyn::io {
 namespace {
@@ -164,23 +165,7 @@ TEST(ModelFileEnvironment, RoundTripThroughFormatModelText) {
         for (const auto* pair : {&a.force, &a.torque}) {
           const LoadFunctionSpec& x = (*pair)[c];
           const LoadFunctionSpec& y = pair == &a.force ? b.force[c] : b.torque[c];
-          EXPECT_EQ(y.kind, x.kind);
-          EXPECT_EQ(y.value, x.value);
-          EXPECT_EQ(y.before, x.before);
-          EXPECT_EQ(y.after, x.after);
-          EXPECT_EQ(y.time, x.time);
-          EXPECT_EQ(y.amplitude, x.amplitude);
-          EXPECT_EQ(y.start, x.start);
-          EXPECT_EQ(y.width, x.width);
-          EXPECT_EQ(y.period, x.period);
-          EXPECT_EQ(y.count, x.count);
-          EXPECT_EQ(y.function.kind, x.function.kind);
-          EXPECT_EQ(y.function.value0, x.function.value0);
-          EXPECT_EQ(y.function.rate, x.function.rate);
-          EXPECT_EQ(y.function.amplitude, x.function.amplitude);
-          EXPECT_EQ(y.function.frequency, x.function.frequency);
-          EXPECT_EQ(y.function.table_time, x.function.table_time);
-          EXPECT_EQ(y.function.table_value, x.function.table_value);
+          test::ExpectSameLoadFunction(a.name, x, y);
         }
       }
     }

@@ -51,6 +51,19 @@ class SpecDiff {
     Check(w + ".table_time", a.table_time, b.table_time);
     Check(w + ".table_value", a.table_value, b.table_value);
   }
+  void LoadFunction(const std::string& w, const LoadFunctionSpec& a, const LoadFunctionSpec& b) {
+    Check(w + ".kind", a.kind, b.kind);
+    Check(w + ".value", a.value, b.value);
+    Check(w + ".before", a.before, b.before);
+    Check(w + ".after", a.after, b.after);
+    Check(w + ".time", a.time, b.time);
+    Check(w + ".amplitude", a.amplitude, b.amplitude);
+    Check(w + ".start", a.start, b.start);
+    Check(w + ".width", a.width, b.width);
+    Check(w + ".period", a.period, b.period);
+    Check(w + ".count", a.count, b.count);
+    Function(w + ".function", a.function, b.function);
+  }
   void Point(const std::string& w, const HingePointSpec& a, const HingePointSpec& b) {
     Check(w + ".body", a.body, b.body);
     Matrix(w + ".position", a.position_B, b.position_B);
@@ -151,6 +164,15 @@ inline void ExpectSameSpec(const ModelSpec& a, const ModelSpec& b) {
   std::string all;
   for (const std::string& d : diff.differences) all += "  " + d + "\n";
   EXPECT_TRUE(diff.differences.empty()) << "specs differ in:\n" << all;
+}
+
+inline void ExpectSameLoadFunction(const std::string& what, const LoadFunctionSpec& a,
+                                   const LoadFunctionSpec& b) {
+  SpecDiff diff;
+  diff.LoadFunction(what, a, b);
+  std::string all;
+  for (const std::string& d : diff.differences) all += "  " + d + "\n";
+  EXPECT_TRUE(diff.differences.empty()) << "functions differ in:\n" << all;
 }
 
 }  // namespace flexdyn::test

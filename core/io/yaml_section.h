@@ -1,5 +1,5 @@
 #pragma once
-// What every model-file reader shares (core/io/model_file.cc and its section readers
+// What every model-file section shares (core/io/model_file.cc and its section readers
 // model_file_environment.cc, model_file_control.cc): a YAML value with its location and field path, and the checked reads of keys, scalars,
 // quantities with units and matrices (message helpers: core/model/diagnostics.h). One place, so every section words its diagnostics alike.
 
@@ -13,6 +13,7 @@
 
 #include "core/io/units.h"
 #include "core/model/diagnostics.h"
+#include "core/model/time_function_spec.h"
 
 namespace flexdyn::io {
 
@@ -20,6 +21,13 @@ namespace flexdyn::io {
 std::string DescribeNode(const YAML::Node& n);
 /// Shortest decimal text that reads back to exactly x (locale-independent); .inf / -.inf.
 std::string FormatNumber(double x);
+
+/// Writers (flow style, SI numbers in the shortest exact form).
+void EmitVector(YAML::Emitter& out, const Eigen::VectorXd& v);
+void EmitMatrix(YAML::Emitter& out, const Eigen::MatrixXd& m);
+void EmitNumber(YAML::Emitter& out, const char* key, double x);
+/// The inverse of SectionReader::ReadTimeFunction.
+void EmitTimeFunction(YAML::Emitter& out, const LoadFunctionSpec& f);
 
 /// A YAML value together with where it is and its field path.
 struct Item {
@@ -71,6 +79,18 @@ class SectionReader {
   /// file. *origin is " (from side file 'path')" or empty, for messages.
   bool Matrix(const Item& item, const std::function<bool(const Item&, double*)>& element,
               Eigen::MatrixXd* value, std::string* origin);
+  /// A number in any unit: plain (SI) or "<number> <unit>" (controller signals carry whatever
+  /// unit they measure). With allow_inf also inf, -inf, .inf, -.inf.
+  bool AnyQuantity(const Item& item, double* value, bool allow_inf = false);
+  /// A function of time: a value, or {type: constant|step|pulse_train|ramp|polynomial|sinusoid|
+  /// table, ...} (docs/model-format.md "loads"). Values are in `dimension` (rates per s, the
+  /// polynomial's c_k per s^k), or in any unit when dimension is null. `what` names it in
+  /// messages ("load component").
+  void ReadTimeFunction(const Item& item, const Dimension* dimension, const std::string& what,
+                        LoadFunctionSpec* function);
+
+ private:
+  void ReadFunctionTable(const Item& item, const Dimension* dimension, TimeFunctionSpec* function);
 
  protected:
   std::string file_;
