@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <string>
 
 #include "core/io/results_csv.h"
@@ -12,15 +13,14 @@
 
 namespace flexdyn::test {
 
-/// Runs `flexdyn-cli simulate MODEL --out <scratch>/<name>.csv <extra>` and reads the CSV.
-/// Fails the test (ADD_FAILURE) and returns an empty table if the run or the read fails.
-inline io::ResultsTable SimulateSample(const std::string& model_relative, const std::string& name,
-                                       const std::string& extra_args = "",
-                                       int expected_exit = 0) {
+/// Runs `flexdyn-cli simulate MODEL --out <scratch>/<name>.csv <extra>` on the model file at
+/// `model_path` and reads the CSV. Fails the test (ADD_FAILURE) and returns an empty table if the
+/// run or the read fails.
+inline io::ResultsTable SimulateFile(const std::string& model_path, const std::string& name,
+                                     const std::string& extra_args = "", int expected_exit = 0) {
   const std::string csv = ScratchPath(name + ".csv");
   std::string output;
-  const int status = RunCli("simulate " + SourcePath(model_relative) + " --out " + csv + " " +
-                                extra_args, &output);
+  const int status = RunCli("simulate " + model_path + " --out " + csv + " " + extra_args, &output);
   EXPECT_EQ(status, expected_exit) << output;
   Diagnostics diags;
   std::optional<io::ResultsTable> table = io::ReadResultsCsv(csv, &diags);
@@ -29,6 +29,32 @@ inline io::ResultsTable SimulateSample(const std::string& model_relative, const 
     return io::ResultsTable();
   }
   return *table;
+}
+
+/// SimulateFile on a committed sample (path relative to the source tree).
+inline io::ResultsTable SimulateSample(const std::string& model_relative, const std::string& name,
+                                       const std::string& extra_args = "",
+                                       int expected_exit = 0) {
+  return SimulateFile(SourcePath(model_relative), name, extra_args, expected_exit);
+}
+
+/// SimulateFile on a model given as text (written to <scratch>/<name>.yaml first).
+inline io::ResultsTable SimulateText(const std::string& name, const std::string& text,
+                                     const std::string& extra_args = "") {
+  const std::string model = ScratchPath(name + ".yaml");
+  std::ofstream(model) << text;
+  return SimulateFile(model, name, extra_args);
+}
+
+/// Largest |v_i - v_0| over the columns a, b, c (e.g. the components of H).
+inline double MaxComponentDrift(const io::ResultsTable& r, const char* a, const char* b,
+                                const char* c) {
+  double d = 0.0;
+  for (const char* name : {a, b, c}) {
+    const std::vector<double>& x = r.column(name);
+    for (double v : x) d = std::max(d, std::abs(v - x.front()));
+  }
+  return d;
 }
 
 /// Largest |x_i - x_0| / max(|x_0|, floor) of a monitored series.

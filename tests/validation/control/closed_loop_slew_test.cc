@@ -10,32 +10,10 @@
 namespace flexdyn::test {
 namespace {
 
-io::ResultsTable SimulateText(const std::string& name, const std::string& text) {
-  const std::string model = ScratchPath(name + ".yaml");
-  std::ofstream(model) << text;
-  const std::string csv = ScratchPath(name + ".csv");
-  std::string output;
-  EXPECT_EQ(RunCli("simulate " + model + " --out " + csv, &output), 0) << output;
-  Diagnostics diags;
-  std::optional<io::ResultsTable> table = io::ReadResultsCsv(csv, &diags);
-  if (!table) {
-    ADD_FAILURE() << diags.FormatAll() << "\n" << output;
-    return io::ResultsTable();
-  }
-  return *table;
-}
-
-// Reference: a bus turning about z only (I_z = 10 kg m^2 with the locked wheel, J_s = 0.5) with a
-// PD law on the wheel, T = kp (theta - theta_ref) + kd w. The bus obeys (I_z - J_s) theta'' = -T
-// (momentum_wheel_test's closed form), so theta follows the second-order step response with
-// wn^2 = kp/(I_z - J_s), 2 zeta wn = kd/(I_z - J_s) exactly (the equations are linear here).
-// The angle is measured by a sensor relative to a marker on a body fixed to the ground.
-TEST(ClosedLoopControl, WheelPdSlewMatchesSecondOrderStepResponse) {
-  const double I = 10.0 - 0.5, kp = 2.0, kd = 4.0, theta_ref = 0.3;
-  const io::ResultsTable r = SimulateText("pd_slew", R"(
-flexdyn_model: 1
-name: pd_slew
-simulation: {t_end: 30 s, output_step: 0.1 s, rtol: 1e-11, atol: 1e-13}
+// A bus turning about z only (I_z = 10 kg m^2 with the locked wheel), a wheel along z
+// (J_s = 0.5 kg m^2), and a sensor measuring the bus angle relative to a marker on a body fixed
+// to the ground (rel_theta3) and its rate (w_z).
+constexpr const char* kSingleAxisBus = R"(
 bodies:
   - {name: bus, mass: 50 kg, inertia: {xx: 12, yy: 11, zz: 10}}
   - {name: ground, mass: 1 kg, inertia: {xx: 1, yy: 1, zz: 1}}
@@ -48,7 +26,20 @@ sensors:
   - {name: mount, body: bus, position: [0.3, 0, 0]}
 wheels:
   - {name: rw, sensor: mount, spin_axis: n, spin_inertia: 0.5, transverse_inertia: 0.3}
-controllers:
+)";
+
+// Reference: a bus turning about z only (I_z = 10 kg m^2 with the locked wheel, J_s = 0.5) with a
+// PD law on the wheel, T = kp (theta - theta_ref) + kd w. The bus obeys (I_z - J_s) theta'' = -T
+// (momentum_wheel_test's closed form), so theta follows the second-order step response with
+// wn^2 = kp/(I_z - J_s), 2 zeta wn = kd/(I_z - J_s) exactly (the equations are linear here).
+// The angle is measured by a sensor relative to a marker on a body fixed to the ground.
+TEST(ClosedLoopControl, WheelPdSlewMatchesSecondOrderStepResponse) {
+  const double I = 10.0 - 0.5, kp = 2.0, kd = 4.0, theta_ref = 0.3;
+  const io::ResultsTable r = SimulateText("pd_slew", R"(
+flexdyn_model: 1
+name: pd_slew
+simulation: {t_end: 30 s, output_step: 0.1 s, rtol: 1e-11, atol: 1e-13}
+)" + std::string(kSingleAxisBus) + R"(controllers:
   - name: attitude
     blocks:
       - {name: ref, type: constant, value: 0.3}
@@ -83,19 +74,7 @@ TEST(ClosedLoopControl, SampledPdSlewMatchesExactZohRecurrence) {
 flexdyn_model: 1
 name: pd_slew_sampled
 simulation: {t_end: 20 s, output_step: 0.05 s, rtol: 1e-11, atol: 1e-13}
-bodies:
-  - {name: bus, mass: 50 kg, inertia: {xx: 12, yy: 11, zz: 10}}
-  - {name: ground, mass: 1 kg, inertia: {xx: 1, yy: 1, zz: 1}}
-hinges:
-  - {name: pivot, p: {body: inertial}, q: {body: bus}, type: revolute, axis: 3}
-  - {name: anchor, p: {body: inertial}, q: {body: ground}, type: fixed}
-sensors:
-  - {name: marker, body: ground, position: [0, 0, 0]}
-  - {name: st, body: bus, position: [0, 0, 0], relative_to: marker}
-  - {name: mount, body: bus, position: [0.3, 0, 0]}
-wheels:
-  - {name: rw, sensor: mount, spin_axis: n, spin_inertia: 0.5, transverse_inertia: 0.3}
-controllers:
+)" + std::string(kSingleAxisBus) + R"(controllers:
   - name: attitude
     blocks:
       - {name: ref, type: constant, value: 0.3}

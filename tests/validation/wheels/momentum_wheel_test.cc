@@ -12,24 +12,6 @@
 namespace flexdyn::test {
 namespace {
 
-// Writes `text` as a scratch model file and runs `flexdyn-cli simulate` on it.
-io::ResultsTable SimulateText(const std::string& name, const std::string& text,
-                              const std::string& extra_args = "") {
-  const std::string model = ScratchPath(name + ".yaml");
-  std::ofstream(model) << text;
-  const std::string csv = ScratchPath(name + ".csv");
-  std::string output;
-  const int status = RunCli("simulate " + model + " --out " + csv + " " + extra_args, &output);
-  EXPECT_EQ(status, 0) << output;
-  Diagnostics diags;
-  std::optional<io::ResultsTable> table = io::ReadResultsCsv(csv, &diags);
-  if (!table) {
-    ADD_FAILURE() << "cannot read " << csv << ": " << diags.FormatAll() << "\n" << output;
-    return io::ResultsTable();
-  }
-  return *table;
-}
-
 double MaxAbs(const std::vector<double>& x) {
   double m = 0.0;
   for (double v : x) m = std::max(m, std::abs(v));
@@ -157,11 +139,7 @@ TEST(MomentumWheel, ReactionWheelBusConservesAngularMomentum) {
   const io::ResultsTable r = SimulateSample("samples/reaction_wheel_bus.yaml", "reaction_wheel_bus");
   ASSERT_GT(r.num_rows(), 100);
   const std::vector<double> H = io::CalcRowNorm(r.column("H_x"), r.column("H_y"), r.column("H_z"));
-  double drift = 0.0;
-  for (const char* c : {"H_x", "H_y", "H_z"}) {
-    const auto& h = r.column(c);
-    for (double v : h) drift = std::max(drift, std::abs(v - h.front()));
-  }
+  const double drift = MaxComponentDrift(r, "H_x", "H_y", "H_z");
   // Momentum moved into or out of the wheels (absolute spin momenta).
   double exchanged = 0.0;
   for (const char* c : {"wheel.rw1.momentum", "wheel.rw2.momentum", "wheel.rw3.momentum",
@@ -276,12 +254,7 @@ wheels:
   auto h_drift = [](const io::ResultsTable& r) {
     const double H0 = std::hypot(r.column("H_x").front(), r.column("H_y").front(),
                                  r.column("H_z").front());
-    double d = 0.0;
-    for (const char* c : {"H_x", "H_y", "H_z"}) {
-      const auto& h = r.column(c);
-      for (double v : h) d = std::max(d, std::abs(v - h.front()));
-    }
-    return d / H0;
+    return MaxComponentDrift(r, "H_x", "H_y", "H_z") / H0;
   };
   const double energy_drift = MaxRelativeDrift(free.column("energy"));
   double speed_change = 0.0;

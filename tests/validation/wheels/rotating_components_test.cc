@@ -11,15 +11,6 @@
 namespace flexdyn::test {
 namespace {
 
-double MaxComponentDrift(const io::ResultsTable& r, const char* a, const char* b, const char* c) {
-  double d = 0.0;
-  for (const char* name : {a, b, c}) {
-    const auto& x = r.column(name);
-    for (double v : x) d = std::max(d, std::abs(v - x.front()));
-  }
-  return d;
-}
-
 // Reference: with the damper the only energy sink, H is conserved and the energy never rises;
 // the energy-sink argument for a despun platform (Iorillo 1965, Likins 1967) predicts that the
 // nutation of this prolate dual spinner decays, where a single prolate spinner would tumble.
