@@ -76,7 +76,6 @@ void UpdateWheels(const Model& model, double t, const Eigen::VectorXd& y, Worksp
       ww.motor_torque = ww.shaft_torque = 0.0;
     } else {
       double command = w.torque.Value(t);
-      if (ws->wheel_torque_commands.size() > 0) command += ws->wheel_torque_commands(i);
       if (ws->control_commands.size() > 0) command += ws->control_commands(w.command_index);
       CalcShaftTorque(w, command, &ww);
     }

@@ -268,7 +268,12 @@ EvalStatus CalcStateDerivative(const Model& model, double t, const Eigen::Vector
   if (!CheckFinite(model, t, y, "state ", &status)) return status;
   // Steps 1-3: positions, kinematic coefficients, dependent velocities, position rates.
   CalcAllSpeeds(model, t, y, ws, &ws->u_state);
-  if (model.control() != nullptr) EvaluateControllers(model, t, y, ws);  // control_coupling.h
+  if (model.control() != nullptr) {
+    EvaluateControllers(model, t, y, ws);  // control_coupling.h
+    if (ws->command_inputs.size() > 0) ws->control_commands += ws->command_inputs;
+  } else {
+    ws->control_commands = ws->command_inputs;
+  }
   if (model.num_wheels() > 0) UpdateWheels(model, t, y, ws);
   CalcLoopHingeRates(model, ws);
   if (!CalcHingeTerms(model, t, ws, &status)) return status;

@@ -93,12 +93,12 @@ class Workspace {
   /// or empty for none: the plant inputs of linear analysis.
   Eigen::VectorXd input_forces;
   std::vector<WheelWork> wheels;
-  /// Wheel motor torque commands added to the model's (num_wheels, N m), or empty: set by
-  /// controllers and by linear analysis (plant inputs "wheel.<name>.torque").
-  Eigen::VectorXd wheel_torque_commands;
-  // Controllers (core/dynamics/control_coupling.h); empty without them.
+  /// Commands added to the model's own (Model::control_command_names(): wheel torques, load
+  /// components), or empty: the plant inputs of linear analysis.
+  Eigen::VectorXd command_inputs;
+  // Controllers (core/dynamics/control_coupling.h); empty without them and command inputs.
   Eigen::VectorXd control_signals;   ///< Model::control_signal_names() values
-  Eigen::VectorXd control_commands;  ///< Model::control_command_names() values
+  Eigen::VectorXd control_commands;  ///< Model::control_command_names() values (+ command_inputs)
   Eigen::VectorXd control_state_dot; ///< rates of the controller continuous states
   Eigen::VectorXd control_discrete;  ///< held discrete states, updated by the simulator
 };

@@ -43,8 +43,9 @@ struct RunResult {
   bool redundant_constraints = false;  ///< minimum-norm multipliers were used
 };
 
-/// Output columns of a run of `model`: t, the states, Euler angles of quaternion hinges,
-/// dependent speeds, H_x H_y H_z L_x L_y L_z energy closure_error, lambda.<hinge>.<coord>.
+/// Output columns of a run of `model`: t, the states (wheel and controller states included),
+/// Euler angles of quaternion hinges, dependent speeds, H_x H_y H_z L_x L_y L_z energy
+/// closure_error, lambda.<hinge>.<coord>, the sensor signals, wheel.<name>.torque/.momentum.
 std::vector<std::string> OutputColumns(const Model& model);
 
 /// Integrates from the model's consistent initial state. Rows are appended to *history as the

@@ -200,10 +200,17 @@ class StateMap {
   std::vector<Eigen::Quaterniond> w_half_ref_;
 };
 
-// Evaluates the model at (t, y) with generalized input forces u (num_speeds, or empty).
+// Evaluates the model at (t, y) with inputs u = [generalized forces (num_speeds); commands
+// (Model::control_command_names())], or u empty.
 Eigen::VectorXd EvalModel(const Model& model, double t, const Eigen::VectorXd& y,
                           const Eigen::VectorXd& u, dynamics::Workspace* ws) {
-  ws->input_forces = u;
+  if (u.size() == 0) {
+    ws->input_forces.resize(0);
+    ws->command_inputs.resize(0);
+  } else {
+    ws->input_forces = u.head(model.num_speeds());
+    ws->command_inputs = u.tail(u.size() - model.num_speeds());
+  }
   Eigen::VectorXd y_dot;
   const dynamics::EvalStatus status = dynamics::CalcStateDerivative(model, t, y, ws, &y_dot);
   if (!status.ok) throw std::runtime_error("linearization: model evaluation failed: " + status.message);
@@ -423,16 +430,17 @@ bool MakeModelLinearizationProblem(const OperatingPointRequest& request,
   problem->f = MakeModelFunction(model, map);
   problem->t = t;
   problem->x0 = map->z_ref();
-  problem->u0 = Eigen::VectorXd::Zero(model->num_speeds());
-  problem->state_names = map->names();
   problem->input_names = dynamics::GeneralizedInputNames(*model);
+  for (const std::string& c : model->control_command_names()) problem->input_names.push_back(c);
+  problem->u0 = Eigen::VectorXd::Zero(static_cast<int>(problem->input_names.size()));
+  problem->state_names = map->names();
   problem->output_names = problem->state_names;
   const std::vector<std::string> sensors = dynamics::SensorOutputColumns(*model);
   problem->output_names.insert(problem->output_names.end(), sensors.begin(), sensors.end());
   problem->model_state = map->y_ref();
   // Angles, modal coordinates and rates have different scales; Richardson steps start at
   // 5 % of max(|value|, 1).
-  problem->options.variable_scale = Eigen::VectorXd::Ones(map->size() + model->num_speeds());
+  problem->options.variable_scale = Eigen::VectorXd::Ones(map->size() + problem->u0.size());
   return true;
 }
 

@@ -17,6 +17,7 @@
 //  5. the report's quadratic-fit linearization vs the Richardson default;
 //  plus `flexdyn-cli eig MODEL --equilibrium` end to end, and its error contract.
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -507,6 +508,60 @@ TEST(ModelPlant, CliReportsMissingEquilibriumAndBadStateFile) {
   EXPECT_NE(out.find("needs one row or column of 6 values"), std::string::npos) << out;
   EXPECT_EQ(RunCli("eig " + SourcePath("samples/pendulum_chain.yaml") + " --equilibrium --at-time 1", &out), 1);
   EXPECT_NE(out.find("at most one of"), std::string::npos) << out;
+}
+
+
+// Reference: momentum wheels in the linear plant. (1) A bus free to turn about z only (I_z = 10
+// kg m^2 incl. the locked wheel, J_s = 0.5) linearized with the wheel's motor torque as an input:
+// (I_z - J_s) w_dot = -T and theta_ddot = T I_z / (J_s (I_z - J_s)) (momentum_wheel_test's closed
+// form) give the two B entries. (2) The gyrostat of momentum_wheel_test (I = 400, 300, 200,
+// spin 0.5 rad/s about the intermediate axis): linearized about its steady spin, the nutation
+// eigenvalues are +-i wn (stable, h = 2 h_crit) or +-sigma (unstable, h = h_crit / 2) with
+// wn^2 = -sigma^2 = (I2 W + h - I3 W)(I2 W + h - I1 W) / (I1 I3).
+TEST(ModelPlant, MomentumWheelTorqueInputAndGyrostatNutation) {
+  const std::string single = ScratchPath("plant_single_axis_wheel.yaml");
+  std::ofstream(single) << R"(flexdyn_model: 1
+name: plant_single_axis_wheel
+bodies:
+  - {name: bus, mass: 50 kg, inertia: {xx: 12, yy: 11, zz: 10}}
+hinges:
+  - {name: pivot, p: {body: inertial}, q: {body: bus}, type: revolute, axis: 3}
+sensors:
+  - {name: mount, body: bus, position: [0.3, 0.1, 0]}
+wheels:
+  - {name: rw, sensor: mount, spin_axis: n, spin_inertia: 0.5, transverse_inertia: 0.3, initial_speed: 20}
+)";
+  const linear::StateSpace sys =
+      LinearizeSample(single, linear::OperatingPointRequest::Kind::kInitialState);
+  const int u = Index(sys.input_names, "wheel.rw.torque");
+  EXPECT_NEAR(sys.B(Index(sys.state_names, "hinge.pivot.theta3_dot"), u), -1.0 / 9.5, 1e-9);
+  EXPECT_NEAR(sys.B(Index(sys.state_names, "wheel.rw.speed"), u), 10.0 / (0.5 * 9.5), 1e-9);
+
+  const double I1 = 400.0, I2 = 300.0, I3 = 200.0, W = 0.5, J_s = 0.5;
+  for (const double factor : {2.0, 0.5}) {
+    const double h = factor * (I1 - I2) * W;
+    const std::string path = ScratchPath("plant_gyrostat.yaml");
+    std::ofstream(path) << R"(flexdyn_model: 1
+name: plant_gyrostat
+bodies:
+  - {name: bus, mass: 500 kg, inertia: {xx: 400, yy: 300, zz: 200}}
+hinges:
+  - {name: float, p: {body: inertial}, q: {body: bus}, type: free, coordinates: {theta2: {rate: 0.5}}}
+sensors:
+  - {name: mount, body: bus, position: [0, 0, 0]}
+wheels:
+  - {name: rw, sensor: mount, spin_axis: m, spin_inertia: 0.5, transverse_inertia: 0.3,
+     constant_speed: true, initial_speed: )" << h / J_s << "}\n";
+    const linear::StateSpace g = LinearizeSample(path, linear::OperatingPointRequest::Kind::kInitialState);
+    const double lambda2 = -(I2 * W + h - I3 * W) * (I2 * W + h - I1 * W) / (I1 * I3);
+    const cd expected = lambda2 < 0.0 ? cd(0.0, std::sqrt(-lambda2)) : cd(std::sqrt(lambda2), 0.0);
+    const Eigen::VectorXcd eig = g.A.eigenvalues();
+    double nearest = 1e300;
+    for (Eigen::Index i = 0; i < eig.size(); ++i) nearest = std::min(nearest, std::abs(eig(i) - expected));
+    std::printf("gyrostat h = %.1f h_crit: nutation eigenvalue %s, nearest computed at %.2e\n",
+                factor, lambda2 < 0.0 ? "imaginary" : "real", nearest);
+    EXPECT_LT(nearest, 1e-6 * std::abs(expected));
+  }
 }
 
 }  // namespace
