@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
 
 #include "validation/validation_util.h"
@@ -34,6 +37,52 @@ TEST(RotatingComponents, DualSpinNutationDamperDecays) {
   EXPECT_LT(rise, 1e-9);
   EXPECT_LT(e.back(), e.front() - 0.1);  // the damper took the nutation energy
   EXPECT_LT(late, 0.01 * early);
+}
+
+// Reference: the linearized model (flexdyn-cli eig about the steady dual spin, i.e. the sample with
+// no transverse rate). The nonlinear nutation envelope, |w_t| ~ exp(-sigma t) once the damper's
+// own mode has died out (t > 50 s), decays at the real part of the least damped eigenvalue near
+// the platform-frame nutation frequency h/I_t = 2.57 rad/s; the 0.05 rad/s nutation is small
+// enough (nutation angle ~0.02 rad) for linear theory to hold to well under 1 %.
+TEST(RotatingComponents, DualSpinDecayRateMatchesLinearizedEigenvalue) {
+  std::ifstream in(SourcePath("samples/dual_spin_damper.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string perturbed = "      theta1: {rate: 0.05}";
+  ASSERT_NE(text.find(perturbed), std::string::npos);
+  text.replace(text.find(perturbed), perturbed.size(), "      theta1: {rate: 0}");
+  const std::string steady = ScratchPath("dual_spin_steady.yaml");
+  std::ofstream(steady) << text;
+  std::string out;
+  ASSERT_EQ(RunCli("eig " + steady, &out), 0) << out;
+  double sigma_linear = 0.0;  // least damped mode with wn in (2.4, 2.7) rad/s
+  std::istringstream lines(out);
+  for (std::string line; std::getline(lines, line);) {
+    double re = 0, im = 0, wn = 0;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf", &re, &im, &wn) != 3) continue;
+    if (wn > 2.4 && wn < 2.7 && (sigma_linear == 0.0 || -re < sigma_linear)) sigma_linear = -re;
+  }
+  ASSERT_GT(sigma_linear, 0.0) << out;
+
+  const io::ResultsTable r = SimulateSample("samples/dual_spin_damper.yaml", "dual_spin_decay");
+  ASSERT_GT(r.num_rows(), 1000);
+  const auto& t = r.column("t");
+  const auto& wx = r.column("hinge.float.w_x");
+  const auto& wy = r.column("hinge.float.w_y");
+  double st = 0, sl = 0, stt = 0, stl = 0;  // least-squares slope of ln|w_t| on [50, 250] s
+  int n = 0;
+  for (int i = 0; i < r.num_rows(); ++i) {
+    if (t[i] < 50.0 || t[i] > 250.0) continue;
+    const double l = std::log(std::hypot(wx[i], wy[i]));
+    st += t[i];
+    sl += l;
+    stt += t[i] * t[i];
+    stl += t[i] * l;
+    ++n;
+  }
+  const double sigma_sim = -(n * stl - st * sl) / (n * stt - st * st);
+  std::printf("dual spin: nutation decay rate %.6f 1/s (simulation) vs %.6f 1/s (linearized)\n",
+              sigma_sim, sigma_linear);
+  EXPECT_NEAR(sigma_sim, sigma_linear, 0.01 * sigma_linear);
 }
 
 // Reference: the gimbal torques are internal, so H stays at its initial value (zero) while the
