@@ -372,9 +372,6 @@ void EnvironmentReader::ReadLoad(const Item& raw_item, LoadSpec* load) {
   const Item* torque = Find(f, "torque");
   if (force != nullptr) ReadComponents(*force, kForce, &load->force);
   if (torque != nullptr) ReadComponents(*torque, kTorque, &load->torque);
-  if (force == nullptr && torque == nullptr)
-    Warning(item, "load has neither force nor torque and does nothing",
-            "add 'force: [fx, fy, fz]' and/or 'torque: [tx, ty, tz]'");
 }
 
 void EnvironmentReader::ReadComponents(const Item& item, const Dimension& dimension,

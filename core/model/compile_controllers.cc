@@ -6,6 +6,29 @@
 #include "core/model/model.h"
 
 namespace flexdyn {
+namespace {
+
+// A load with no force, no torque and no controller driving it does nothing.
+void WarnAboutIdleLoads(const ModelSpec& spec, const Model& M, Diagnostics* diags) {
+  std::vector<bool> driven(M.control_command_names().size(), false);
+  if (M.control() != nullptr)
+    for (int c : M.control()->driven_commands()) driven[c] = true;
+  for (const AppliedLoad& load : M.loads()) {
+    bool active = false;
+    for (int c = 0; c < 3; ++c)
+      active = active || !load.force[c].IsZero() || !load.torque[c].IsZero();
+    for (int c = 0; c < 6; ++c) active = active || driven[load.command_index + c];
+    if (active) continue;
+    for (const LoadSpec& ls : spec.loads)
+      if (ls.name == load.name)
+        diags->Warning(ls.loc, "loads[" + ls.name + "]",
+                       "load has no force, no torque and no controller driving it: it does nothing",
+                       "add 'force: [fx, fy, fz]' and/or 'torque: [tx, ty, tz]', or drive "
+                       "load." + ls.name + ".force_x .. torque_z from a controller");
+  }
+}
+
+}  // namespace
 
 void CompileControllers(const ModelSpec& spec, Model* model, Diagnostics* diags) {
   Model& M = *model;
@@ -25,9 +48,11 @@ void CompileControllers(const ModelSpec& spec, Model* model, Diagnostics* diags)
     for (const char* c : {"force_x", "force_y", "force_z", "torque_x", "torque_y", "torque_z"})
       M.control_command_names_.push_back("load." + load.name + "." + c);
   }
-  if (spec.controllers.empty()) return;
-  M.control_ = control::ControlSystem::Compile(spec.controllers, M.control_signal_names_,
-                                               M.control_command_names_, diags);
+  if (!spec.controllers.empty()) {
+    M.control_ = control::ControlSystem::Compile(spec.controllers, M.control_signal_names_,
+                                                 M.control_command_names_, diags);
+  }
+  WarnAboutIdleLoads(spec, M, diags);
   if (!M.control_) return;
   const std::vector<std::string>& names = M.control_->continuous_state_names();
   M.aux_state_names_.insert(M.aux_state_names_.end(), names.begin(), names.end());
