@@ -26,3 +26,8 @@ if(TARGET flexdyn_unit_tests)
   add_dependencies(flexdyn_unit_tests flexdyn_quaternion_feedback
     flexdyn_test_plugin_wrong_abi flexdyn_test_plugin_no_entry)
 endif()
+
+# The validation tests run a model with the example plugin.
+if(TARGET flexdyn_validation_tests)
+  add_dependencies(flexdyn_validation_tests flexdyn_quaternion_feedback)
+endif()
