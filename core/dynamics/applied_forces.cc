@@ -1,6 +1,7 @@
 #include "core/dynamics/applied_forces.h"
 
 #include "core/dynamics/environment.h"
+#include "core/dynamics/surface_forces.h"
 #include "core/kinematics/hinge_kinematics.h"
 
 namespace flexdyn::dynamics {
@@ -34,17 +35,20 @@ void AddAppliedForces(const Model& model, double t, Workspace* ws) {
       T_S += load.inertial_frame ? Eigen::Vector3d(R_SN * c.tail<3>()) : Eigen::Vector3d(c.tail<3>());
     }
     if (f_S.isZero(0.0) && T_S.isZero(0.0)) continue;
-    // CR-144020 eq. II-74, [b_s]^T [T_S; f_S] with [b_s] of eq. II-78 written out
-    // (kinematics::CalcSensorCoefficients forms the same matrix):
-    //   w rows: T_B + rho x f_B,  v rows: f_B,  modal rows: Jsigma^T T_B + h^T f_B.
-    const Eigen::Vector3d T_B = R_BS * T_S;
-    const Eigen::Vector3d f_B = R_BS * f_S;
-    bw.G.head<3>() += T_B + rho_B.cross(f_B);
-    bw.G.segment<3>(3) += f_B;
-    const int n = static_cast<int>(bw.xi.size());
-    if (n > 0) bw.G.tail(n).noalias() += Jsigma.transpose() * T_B + sensor.point.h.transpose() * f_B;
+    AddPointForceAndTorque(sensor.point, rho_B, Jsigma, R_BS * f_S, R_BS * T_S, &bw);
   }
   AddEnvironmentForces(model, t, ws);
+  AddSurfaceForces(model, t, ws);
+}
+
+void AddPointForceAndTorque(const HingePoint& point, const Eigen::Vector3d& rho_B,
+                            const Eigen::MatrixXd& Jsigma, const Eigen::Vector3d& f_B,
+                            const Eigen::Vector3d& T_B, BodyWork* bw) {
+  // [b_s] of eq. II-78 written out (kinematics::CalcSensorCoefficients forms the same matrix).
+  bw->G.head<3>() += T_B + rho_B.cross(f_B);
+  bw->G.segment<3>(3) += f_B;
+  const int n = static_cast<int>(bw->xi.size());
+  if (n > 0) bw->G.tail(n).noalias() += Jsigma.transpose() * T_B + point.h.transpose() * f_B;
 }
 
 }  // namespace flexdyn::dynamics

@@ -15,6 +15,13 @@ namespace flexdyn::dynamics {
 /// velocities and mass matrices of *ws (after step 4 of CalcStateDerivative).
 void AddAppliedForces(const Model& model, double t, Workspace* ws);
 
+/// Adds [b_s]^T [T; f] (CR-144020 eq. II-74) for a force f_B (N, acting at the point) and a torque
+/// T_B (N m), both along B, at a point of body bw at rho_B with elastic rotation Jacobian Jsigma
+/// and modal translation point.h: w rows T + rho x f, v rows f, modal rows Jsigma^T T + h^T f.
+void AddPointForceAndTorque(const HingePoint& point, const Eigen::Vector3d& rho_B,
+                            const Eigen::MatrixXd& Jsigma, const Eigen::Vector3d& f_B,
+                            const Eigen::Vector3d& T_B, BodyWork* bw);
+
 /// Force f_S (N) and torque T_S (N m) of one load at time t, along the sensor triad S whose
 /// attitude is R_NS (inertial-frame loads are turned into S).
 void CalcLoadInSensorFrame(const AppliedLoad& load, double t, const Eigen::Matrix3d& R_NS,

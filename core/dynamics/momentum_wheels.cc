@@ -5,6 +5,7 @@
 
 #include <unsupported/Eigen/AutoDiff>
 
+#include "core/dynamics/applied_forces.h"
 #include "core/kinematics/hinge_kinematics.h"
 #include "core/kinematics/rotation.h"
 
@@ -119,11 +120,7 @@ void AddWheelForces(const Model& model, Workspace* ws) {
     const double speed2 = ww.speed * ww.speed;
     const Eigen::Vector3d f_B = w.static_imbalance * speed2 * u_B;
     const Eigen::Vector3d T_B = w.dynamic_imbalance * speed2 * u_B;
-    bw.G.head<3>() += T_B + ww.rho_B.cross(f_B);  // [b_s]^T [T; f], II-74
-    bw.G.segment<3>(3) += f_B;
-    if (n > 0)
-      bw.G.tail(n).noalias() +=
-          ww.Jsigma.transpose() * T_B + model.sensor(w.sensor).point.h.transpose() * f_B;
+    AddPointForceAndTorque(model.sensor(w.sensor).point, ww.rho_B, ww.Jsigma, f_B, T_B, &bw);
   }
 }
 

@@ -54,6 +54,7 @@ class EnvironmentReader : public SectionReader {
   void ReadLoads(const Item& item);
   void ReadEnvironment(const Item& item);
   void ReadWheels(const Item& item);
+  void ReadSurfaces(const Item& item);
 
  private:
 
@@ -394,7 +395,34 @@ void EnvironmentReader::ReadEnvironment(const Item& item) {
   EnvironmentSpec& env = spec_->environment;
   env.loc = item.loc;
   Fields f;
-  if (!MapEntries(item, {"uniform_gravity", "central_body"}, "environment", &f)) return;
+  if (!MapEntries(item, {"uniform_gravity", "central_body", "solar_pressure", "atmosphere"},
+                  "environment", &f))
+    return;
+  if (const Item* sp = Find(f, "solar_pressure")) {
+    SolarPressureSpec solar;
+    solar.loc = sp->loc;
+    Fields fs;
+    if (MapEntries(*sp, {"sun_direction", "pressure"}, "solar_pressure", &fs)) {
+      if (const Item* d = Find(fs, "sun_direction")) Vector3(*d, kDimensionless, &solar.sun_direction_N);
+      else Error(*sp, "solar_pressure has no sun_direction", "add 'sun_direction: [1, 0, 0]' (toward the sun, in N)");
+      if (const Item* p = Find(fs, "pressure")) Quantity(*p, kForce / kLength.Pow(2), &solar.pressure);
+    }
+    env.solar_pressure = solar;
+  }
+  if (const Item* at = Find(f, "atmosphere")) {
+    AtmosphereSpec atmosphere;
+    atmosphere.loc = at->loc;
+    Fields fa;
+    if (MapEntries(*at, {"density", "reference_altitude", "scale_height", "body_radius"},
+                   "atmosphere", &fa)) {
+      if (const Item* v = Find(fa, "density")) Quantity(*v, kMass / kLength.Pow(3), &atmosphere.density0);
+      else Error(*at, "atmosphere has no density", "add 'density: 1e-12 kg/m^3' (at reference_altitude)");
+      if (const Item* v = Find(fa, "reference_altitude")) Quantity(*v, kLength, &atmosphere.reference_altitude);
+      if (const Item* v = Find(fa, "scale_height")) Quantity(*v, kLength, &atmosphere.scale_height);
+      if (const Item* v = Find(fa, "body_radius")) Quantity(*v, kLength, &atmosphere.body_radius);
+    }
+    env.atmosphere = atmosphere;
+  }
   if (const Item* g = Find(f, "uniform_gravity")) {
     Eigen::Vector3d g_N;
     if (Vector3(*g, kAcceleration, &g_N)) env.uniform_gravity_N = g_N;
@@ -540,6 +568,59 @@ void EnvironmentReader::ReadWheel(const Item& raw_item, WheelSpec* wheel) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// surfaces: flat plates for solar pressure and drag
+
+void EnvironmentReader::ReadSurfaces(const Item& item) {
+  if (item.IsNull()) return;
+  if (!item.node.IsSequence()) {
+    Error(item, "expected a list of surfaces, got " + DescribeNode(item.node),
+          "write each surface as an item '- name: ...'");
+    return;
+  }
+  for (size_t i = 0; i < item.node.size(); ++i) {
+    Item s = Child(item.node[i], "surfaces[" + std::to_string(i) + "]");
+    SurfaceSpec surface;
+    surface.loc = s.loc;
+    const YAML::Node name_node = s.node.IsMap() ? s.node["name"] : YAML::Node();
+    if (name_node.IsDefined() && name_node.IsScalar() && IsValidName(name_node.Scalar()))
+      s.field = "surfaces[" + name_node.Scalar() + "]";
+    Fields f;
+    if (!MapEntries(s, {"name", "sensor", "normal", "area", "specular", "diffuse", "drag_coefficient"},
+                    "a surface", &f)) {
+      spec_->surfaces.push_back(surface);
+      continue;
+    }
+    if (const Item* v = Find(f, "name")) Name(*v, "surface", &surface.name);
+    else Error(s, "surface has no name", "add 'name: <surface name>'");
+    if (const Item* v = Find(f, "sensor")) {
+      if (ExpectScalar(*v, "a sensor name")) {
+        surface.sensor = v->node.Scalar();
+        if (!sensor_lines_.count(surface.sensor)) {
+          std::vector<std::string> names;
+          for (const auto& [n, line] : sensor_lines_) names.push_back(n);
+          const std::string guess = ClosestMatch(surface.sensor, names);
+          Error(*v, "unknown sensor " + Quote(surface.sensor),
+                guess.empty() ? "a surface sits at a sensor point: add the point to 'sensors'"
+                              : "did you mean '" + guess + "'?");
+        }
+      }
+    } else {
+      Error(s, "surface has no sensor", "add 'sensor: <sensor name>' (the plate's centre of pressure)");
+    }
+    if (const Item* v = Find(f, "normal")) {
+      std::string axis;
+      if (Choice(*v, {"l", "m", "n"}, &axis)) surface.normal_axis = axis == "l" ? 0 : axis == "m" ? 1 : 2;
+    }
+    if (const Item* v = Find(f, "area")) Quantity(*v, kLength.Pow(2), &surface.area);
+    else Error(s, "surface has no area", "add 'area: 2 m^2'");
+    if (const Item* v = Find(f, "specular")) Quantity(*v, kDimensionless, &surface.specular);
+    if (const Item* v = Find(f, "diffuse")) Quantity(*v, kDimensionless, &surface.diffuse);
+    if (const Item* v = Find(f, "drag_coefficient")) Quantity(*v, kDimensionless, &surface.drag_coefficient);
+    spec_->surfaces.push_back(surface);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Writer
 
 void EmitComponents(YAML::Emitter& out, const char* key,
@@ -552,7 +633,8 @@ void EmitComponents(YAML::Emitter& out, const char* key,
 }  // namespace
 
 const std::vector<std::string>& EnvironmentSectionKeys() {
-  static const std::vector<std::string> kKeys = {"sensors", "loads", "environment", "wheels"};
+  static const std::vector<std::string> kKeys = {"sensors", "loads", "environment", "wheels",
+                                                 "surfaces"};
   return kKeys;
 }
 
@@ -577,6 +659,7 @@ void ReadEnvironmentSections(const YAML::Node& root, const std::string& path,
   if (root["loads"].IsDefined()) reader.ReadLoads(item("loads"));
   if (root["environment"].IsDefined()) reader.ReadEnvironment(item("environment"));
   if (root["wheels"].IsDefined()) reader.ReadWheels(item("wheels"));
+  if (root["surfaces"].IsDefined()) reader.ReadSurfaces(item("surfaces"));
 }
 
 void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
@@ -662,8 +745,23 @@ void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
     }
     out << YAML::EndSeq;
   }
+  if (!spec.surfaces.empty()) {
+    out << YAML::Key << "surfaces" << YAML::Value << YAML::BeginSeq;
+    for (const SurfaceSpec& sf : spec.surfaces) {
+      out << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "name" << YAML::Value << sf.name;
+      out << YAML::Key << "sensor" << YAML::Value << sf.sensor;
+      out << YAML::Key << "normal" << YAML::Value << (sf.normal_axis == 0 ? "l" : sf.normal_axis == 1 ? "m" : "n");
+      EmitNumber(out, "area", sf.area);
+      EmitNumber(out, "specular", sf.specular);
+      EmitNumber(out, "diffuse", sf.diffuse);
+      EmitNumber(out, "drag_coefficient", sf.drag_coefficient);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
   const EnvironmentSpec& env = spec.environment;
-  if (env.uniform_gravity_N || env.central_body) {
+  if (env.uniform_gravity_N || env.central_body || env.solar_pressure || env.atmosphere) {
     out << YAML::Key << "environment" << YAML::Value << YAML::BeginMap;
     if (env.uniform_gravity_N) {
       out << YAML::Key << "uniform_gravity" << YAML::Value;
@@ -680,6 +778,22 @@ void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
       EmitNumber(out, "raan", cb.orbit.raan);
       EmitNumber(out, "arg_latitude", cb.orbit.arg_latitude0);
       out << YAML::EndMap;
+      out << YAML::EndMap;
+    }
+    if (env.solar_pressure) {
+      out << YAML::Key << "solar_pressure" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "sun_direction" << YAML::Value;
+      EmitVector(out, env.solar_pressure->sun_direction_N);
+      EmitNumber(out, "pressure", env.solar_pressure->pressure);
+      out << YAML::EndMap;
+    }
+    if (env.atmosphere) {
+      const AtmosphereSpec& a = *env.atmosphere;
+      out << YAML::Key << "atmosphere" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      EmitNumber(out, "density", a.density0);
+      EmitNumber(out, "reference_altitude", a.reference_altitude);
+      EmitNumber(out, "scale_height", a.scale_height);
+      EmitNumber(out, "body_radius", a.body_radius);
       out << YAML::EndMap;
     }
     out << YAML::EndMap;

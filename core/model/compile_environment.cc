@@ -146,6 +146,67 @@ void CompileEnvironment(const ModelSpec& spec, Model* model, Diagnostics* diags)
       env.mean_motion = std::sqrt(cb.mu / (cb.orbit.radius * cb.orbit.radius * cb.orbit.radius));
     }
   }
+  if (es.solar_pressure) {
+    const SolarPressureSpec& sp = *es.solar_pressure;
+    if (!(sp.sun_direction_N.norm() > 0.0) || sp.pressure < 0.0) {
+      diags->Error(sp.loc, "environment.solar_pressure",
+                   "the sun direction must not be zero and the pressure not negative");
+    } else {
+      env.solar_pressure = true;
+      env.sun_N = sp.sun_direction_N.normalized();
+      env.solar_pressure_N_m2 = sp.pressure;
+    }
+  }
+  if (es.atmosphere) {
+    const AtmosphereSpec& a = *es.atmosphere;
+    if (a.density0 < 0.0 || a.scale_height < 0.0 || !(a.body_radius > 0.0)) {
+      diags->Error(a.loc, "environment.atmosphere",
+                   "density and scale height must not be negative, the body radius positive");
+    } else {
+      env.atmosphere = true;
+      env.density0 = a.density0;
+      env.reference_altitude = a.reference_altitude;
+      env.scale_height = a.scale_height;
+      env.body_radius = a.body_radius;
+      if (a.scale_height > 0.0 && !env.central_body)
+        diags->Warning(a.loc, "environment.atmosphere.scale_height",
+                       "without a central body the density is constant (density0)");
+    }
+  }
+
+  // ---- Surfaces: flat plates for solar pressure and drag ------------------------------------
+  std::map<std::string, int> surface_names;
+  for (const SurfaceSpec& ss : spec.surfaces) {
+    const std::string field = "surfaces[" + ss.name + "]";
+    if (!surface_names.emplace(ss.name, 1).second) {
+      diags->Error(ss.loc, field + ".name", "duplicate surface name '" + ss.name + "'");
+      continue;
+    }
+    auto it = sensor_index.find(ss.sensor);
+    if (it == sensor_index.end()) {
+      diags->Error(ss.loc, field + ".sensor", "unknown sensor '" + ss.sensor + "'",
+                   "a surface sits at a sensor point: name a sensor of the 'sensors' section");
+      continue;
+    }
+    if (!(ss.area > 0.0) || ss.specular < 0.0 || ss.diffuse < 0.0 ||
+        ss.specular + ss.diffuse > 1.0 || ss.drag_coefficient < 0.0) {
+      diags->Error(ss.loc, field, "area must be positive, reflectivities in [0, 1] with "
+                   "specular + diffuse <= 1, drag coefficient not negative");
+      continue;
+    }
+    if (!es.solar_pressure && !es.atmosphere)
+      diags->Warning(ss.loc, field, "no solar_pressure or atmosphere in 'environment': the "
+                     "surface feels nothing");
+    Surface surface;
+    surface.name = ss.name;
+    surface.sensor = it->second;
+    surface.normal_S = Eigen::Vector3d::Unit(ss.normal_axis);
+    surface.area = ss.area;
+    surface.specular = ss.specular;
+    surface.diffuse = ss.diffuse;
+    surface.drag_coefficient = ss.drag_coefficient;
+    M.surfaces_.push_back(surface);
+  }
 }
 
 }  // namespace flexdyn

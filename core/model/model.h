@@ -112,6 +112,19 @@ struct Environment {
   double orbit_radius = 0.0;   ///< m, circular reference orbit of the system origin
   double inclination = 0.0, raan = 0.0, arg_latitude0 = 0.0;  ///< rad
   double mean_motion = 0.0;    ///< n = sqrt(mu / radius^3), rad/s
+  bool solar_pressure = false;
+  Eigen::Vector3d sun_N = Eigen::Vector3d::UnitX();  ///< unit, toward the sun
+  double solar_pressure_N_m2 = 0.0;
+  bool atmosphere = false;
+  double density0 = 0.0, reference_altitude = 0.0, scale_height = 0.0, body_radius = 0.0;
+};
+
+/// A compiled flat plate (core/dynamics/surface_forces.h).
+struct Surface {
+  std::string name;
+  int sensor = -1;
+  Eigen::Vector3d normal_S = Eigen::Vector3d::UnitZ();  ///< unit outward normal along S
+  double area = 0.0, specular = 0.0, diffuse = 0.0, drag_coefficient = 0.0;
 };
 
 /// A compiled momentum wheel (CR-144020 section II.E.1, core/dynamics/momentum_wheels.h).
@@ -181,6 +194,7 @@ class Model {
   const Sensor& sensor(int i) const { return sensors_.at(i); }
   const std::vector<AppliedLoad>& loads() const { return loads_; }
   const Environment& environment() const { return environment_; }
+  const std::vector<Surface>& surfaces() const { return surfaces_; }
   int num_wheels() const { return static_cast<int>(wheels_.size()); }
   const std::vector<MomentumWheel>& wheels() const { return wheels_; }
   /// The controllers (core/control/control_system.h), or nullptr without `controllers:`. Their
@@ -214,6 +228,7 @@ class Model {
   std::vector<Sensor> sensors_;
   std::vector<AppliedLoad> loads_;
   Environment environment_;
+  std::vector<Surface> surfaces_;
   std::vector<MomentumWheel> wheels_;
   std::vector<std::vector<int>> wheels_on_body_;
   std::vector<std::string> aux_state_names_;

@@ -185,10 +185,41 @@ struct CentralBodySpec {
   SourceLoc loc;
 };
 
+/// Solar radiation pressure on the model's surfaces.
+struct SolarPressureSpec {
+  Eigen::Vector3d sun_direction_N = Eigen::Vector3d::UnitX();  ///< toward the sun, in N (any length)
+  double pressure = 4.56e-6;  ///< N/m^2, solar flux / c at 1 AU
+  SourceLoc loc;
+};
+
+/// An exponential atmosphere rho = rho0 exp(-(h - h0) / H) (h the altitude above the central
+/// body's radius; a constant rho0 without a central body), at rest in N.
+struct AtmosphereSpec {
+  double density0 = 0.0;            ///< kg/m^3 at the reference altitude
+  double reference_altitude = 0.0;  ///< m
+  double scale_height = 0.0;        ///< m; 0 = constant density
+  double body_radius = 6378137.0;   ///< m, of the central body
+  SourceLoc loc;
+};
+
 /// The `environment:` section.
 struct EnvironmentSpec {
   std::optional<Eigen::Vector3d> uniform_gravity_N;  ///< m/s^2, in N
   std::optional<CentralBodySpec> central_body;
+  std::optional<SolarPressureSpec> solar_pressure;
+  std::optional<AtmosphereSpec> atmosphere;
+  SourceLoc loc;
+};
+
+/// A one-sided flat plate at a sensor point for solar radiation pressure and aerodynamic drag.
+struct SurfaceSpec {
+  std::string name;
+  std::string sensor;       ///< name of a sensor in `sensors`; the plate's centre of pressure
+  int normal_axis = 2;      ///< 0, 1, 2 = l, m, n of the sensor triad: the outward normal
+  double area = 0.0;        ///< m^2
+  double specular = 0.0;    ///< specular reflectivity; absorbed = 1 - specular - diffuse
+  double diffuse = 0.0;     ///< diffuse reflectivity
+  double drag_coefficient = 2.2;
   SourceLoc loc;
 };
 
@@ -229,6 +260,7 @@ struct ModelSpec {
   std::vector<LoadSpec> loads;
   EnvironmentSpec environment;
   std::vector<WheelSpec> wheels;
+  std::vector<SurfaceSpec> surfaces;
   std::vector<control::ControllerSpec> controllers;  ///< core/control/controller_spec.h
 };
 

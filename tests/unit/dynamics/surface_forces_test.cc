@@ -1,0 +1,92 @@
+// Tests of core/dynamics/surface_forces.cc. References: the exponential density and the
+// generalized force [r x F; F] of a plate off the reference point, worked out by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/dynamics/state_derivative.h"
+#include "core/dynamics/surface_forces.h"
+#include "core/io/model_file.h"
+#include "core/model/model.h"
+
+namespace flexdyn::dynamics {
+namespace {
+
+std::shared_ptr<const Model> CompileText(const std::string& text) {
+  Diagnostics diags;
+  const ModelSpec spec = io::ReadModelText(text, "surfaces.yaml", &diags);
+  EXPECT_FALSE(diags.has_errors()) << diags.FormatAll();
+  std::shared_ptr<const Model> model = Compile(spec, CompileOptions{}, &diags);
+  EXPECT_TRUE(model) << diags.FormatAll();
+  return model;
+}
+
+const char* kBody = R"(flexdyn_model: 1
+name: s
+bodies:
+  - {name: b, mass: 10, inertia: {xx: 1, yy: 1, zz: 1}}
+hinges:
+  - {name: h, p: {body: inertial}, q: {body: b}, type: free}
+sensors:
+  - {name: cp, body: b, position: [0, 2, 0], misalignment: {sequence: "123", angles: [0, 90 deg, 0]}}
+surfaces:
+  - {name: p, sensor: cp, normal: n, area: 3, specular: 0.5, diffuse: 0}
+)";
+
+TEST(SurfaceForces, PlateOffTheReferencePointPushesAndTurns) {
+  // Sun along +x on the +x-facing plate at r = (0, 2, 0): F = -P A (1 + rho_s) x
+  // = -0.01 * 3 * 1.5 x = -0.045 x, torque r x F = +0.09 z. At rest: {G} = [r x F; F].
+  const auto model = CompileText(std::string(kBody) + R"(environment:
+  solar_pressure: {sun_direction: [2, 0, 0], pressure: 0.01}
+)");
+  ASSERT_TRUE(model);
+  Workspace ws(*model);
+  Eigen::VectorXd ydot;
+  ASSERT_TRUE(CalcStateDerivative(*model, 0.0, model->initial_state(), &ws, &ydot).ok);
+  const Eigen::VectorXd& G = ws.bodies[0].G;
+  EXPECT_NEAR(G(2), 0.09, 1e-15);
+  EXPECT_NEAR(G(3), -0.045, 1e-15);
+  EXPECT_NEAR(G.head<2>().norm() + G.tail<2>().norm(), 0.0, 1e-15);
+}
+
+TEST(SurfaceForces, ExponentialAtmosphereOnTheReferenceOrbit) {
+  const auto model = CompileText(std::string(kBody) + R"(environment:
+  central_body: {orbit: {type: circular, radius: 7000 km}}
+  atmosphere: {density: 1e-12 kg/m^3, reference_altitude: 500 km, scale_height: 60 km, body_radius: 6378137 m}
+)");
+  ASSERT_TRUE(model);
+  const double h = 7000e3 - 6378137.0;
+  EXPECT_NEAR(CalcAtmosphereDensity(*model, 123.0, Eigen::Vector3d::Zero()),
+              1e-12 * std::exp(-(h - 500e3) / 60e3), 1e-25);
+  // 10 km higher (radially at t = 0: the orbit starts on +x of N) is exp(-1/6) thinner.
+  EXPECT_NEAR(CalcAtmosphereDensity(*model, 0.0, Eigen::Vector3d(10e3, 0, 0)) /
+                  CalcAtmosphereDensity(*model, 0.0, Eigen::Vector3d::Zero()),
+              std::exp(-10.0 / 60.0), 1e-12);
+}
+
+TEST(SurfaceForces, RoundTripAndDiagnostics) {
+  Diagnostics diags;
+  const ModelSpec spec = io::ReadModelText(std::string(kBody) + R"(environment:
+  solar_pressure: {sun_direction: [1, 0, 0]}
+  atmosphere: {density: 1e-11, scale_height: 50 km}
+)", "s.yaml", &diags);
+  ASSERT_FALSE(diags.has_errors()) << diags.FormatAll();
+  const ModelSpec back = io::ReadModelText(io::FormatModelText(spec), "back.yaml", &diags);
+  ASSERT_FALSE(diags.has_errors()) << diags.FormatAll();
+  ASSERT_EQ(back.surfaces.size(), 1u);
+  EXPECT_EQ(back.surfaces[0].area, 3.0);
+  EXPECT_EQ(back.surfaces[0].specular, 0.5);
+  EXPECT_EQ(back.environment.solar_pressure->pressure, 4.56e-6);
+  EXPECT_EQ(back.environment.atmosphere->scale_height, 50e3);
+
+  Diagnostics bad;
+  io::ReadModelText(std::string(kBody).replace(std::string(kBody).find("sensor: cp"), 10, "sensor: cq") +
+                        "environment:\n  atmosphere: {densty: 1}\n", "bad.yaml", &bad);
+  const std::string all = bad.FormatAll();
+  EXPECT_NE(all.find("bad.yaml:10:"), std::string::npos) << all;  // the surface's line
+  EXPECT_NE(all.find("unknown sensor 'cq'"), std::string::npos) << all;
+  EXPECT_NE(all.find("unknown key 'densty'"), std::string::npos) << all;
+}
+
+}  // namespace
+}  // namespace flexdyn::dynamics
