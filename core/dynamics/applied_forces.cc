@@ -2,6 +2,7 @@
 
 #include "core/dynamics/environment.h"
 #include "core/dynamics/surface_forces.h"
+#include "core/dynamics/thermal_deformation.h"
 #include "core/kinematics/hinge_kinematics.h"
 
 namespace flexdyn::dynamics {
@@ -39,6 +40,7 @@ void AddAppliedForces(const Model& model, double t, Workspace* ws) {
   }
   AddEnvironmentForces(model, t, ws);
   AddSurfaceForces(model, t, ws);
+  AddThermalForces(model, ws);
 }
 
 void AddPointForceAndTorque(const HingePoint& point, const Eigen::Vector3d& rho_B,

@@ -55,6 +55,7 @@ class EnvironmentReader : public SectionReader {
   void ReadEnvironment(const Item& item);
   void ReadWheels(const Item& item);
   void ReadSurfaces(const Item& item);
+  void ReadThermal(const Item& item);
 
  private:
 
@@ -621,6 +622,53 @@ void EnvironmentReader::ReadSurfaces(const Item& item) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// thermal: thermal deformation of flexible bodies
+
+void EnvironmentReader::ReadThermal(const Item& item) {
+  if (item.IsNull()) return;
+  if (!item.node.IsSequence()) {
+    Error(item, "expected a list of thermal models, got " + DescribeNode(item.node),
+          "write each as an item '- body: ...'");
+    return;
+  }
+  for (size_t i = 0; i < item.node.size(); ++i) {
+    const Item t = Child(item.node[i], "thermal[" + std::to_string(i) + "]");
+    ThermalSpec thermal;
+    thermal.loc = t.loc;
+    Fields f;
+    if (MapEntries(t, {"body", "sensor", "normal", "xi_sun"}, "a thermal model", &f)) {
+      if (const Item* v = Find(f, "body")) {
+        if (ExpectScalar(*v, "a body name")) thermal.body = v->node.Scalar();
+      } else {
+        Error(t, "thermal model has no body", "add 'body: <flexible body>'");
+      }
+      if (const Item* v = Find(f, "sensor")) {
+        if (ExpectScalar(*v, "a sensor name")) thermal.sensor = v->node.Scalar();
+      } else {
+        Error(t, "thermal model has no sensor", "add 'sensor: <sensor>' (its triad faces the sun)");
+      }
+      if (const Item* v = Find(f, "normal")) {
+        std::string axis;
+        if (Choice(*v, {"l", "m", "n"}, &axis)) thermal.normal_axis = axis == "l" ? 0 : axis == "m" ? 1 : 2;
+      }
+      if (const Item* v = Find(f, "xi_sun")) {
+        if (v->IsNull() || !v->node.IsSequence()) {
+          Error(*v, "expected a list of modal amplitudes, got " + DescribeNode(v->node));
+        } else {
+          thermal.xi_sun.resize(static_cast<Eigen::Index>(v->node.size()));
+          for (size_t k = 0; k < v->node.size(); ++k)
+            Quantity(Child(v->node[k], v->field + "[" + std::to_string(k) + "]"), kDimensionless,
+                     &thermal.xi_sun(static_cast<Eigen::Index>(k)));
+        }
+      } else {
+        Error(t, "thermal model has no xi_sun", "add 'xi_sun: [xi1, xi2, ...]'");
+      }
+    }
+    spec_->thermal.push_back(thermal);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Writer
 
 void EmitComponents(YAML::Emitter& out, const char* key,
@@ -634,7 +682,7 @@ void EmitComponents(YAML::Emitter& out, const char* key,
 
 const std::vector<std::string>& EnvironmentSectionKeys() {
   static const std::vector<std::string> kKeys = {"sensors", "loads", "environment", "wheels",
-                                                 "surfaces"};
+                                                 "surfaces", "thermal"};
   return kKeys;
 }
 
@@ -660,6 +708,7 @@ void ReadEnvironmentSections(const YAML::Node& root, const std::string& path,
   if (root["environment"].IsDefined()) reader.ReadEnvironment(item("environment"));
   if (root["wheels"].IsDefined()) reader.ReadWheels(item("wheels"));
   if (root["surfaces"].IsDefined()) reader.ReadSurfaces(item("surfaces"));
+  if (root["thermal"].IsDefined()) reader.ReadThermal(item("thermal"));
 }
 
 void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
@@ -756,6 +805,19 @@ void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
       EmitNumber(out, "specular", sf.specular);
       EmitNumber(out, "diffuse", sf.diffuse);
       EmitNumber(out, "drag_coefficient", sf.drag_coefficient);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  if (!spec.thermal.empty()) {
+    out << YAML::Key << "thermal" << YAML::Value << YAML::BeginSeq;
+    for (const ThermalSpec& th : spec.thermal) {
+      out << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "body" << YAML::Value << th.body;
+      out << YAML::Key << "sensor" << YAML::Value << th.sensor;
+      out << YAML::Key << "normal" << YAML::Value << (th.normal_axis == 0 ? "l" : th.normal_axis == 1 ? "m" : "n");
+      out << YAML::Key << "xi_sun" << YAML::Value;
+      EmitVector(out, th.xi_sun);
       out << YAML::EndMap;
     }
     out << YAML::EndSeq;

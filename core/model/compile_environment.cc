@@ -207,6 +207,41 @@ void CompileEnvironment(const ModelSpec& spec, Model* model, Diagnostics* diags)
     surface.drag_coefficient = ss.drag_coefficient;
     M.surfaces_.push_back(surface);
   }
+
+  // ---- Thermal deformation (CR-144020 section II.E) ------------------------------------------
+  for (size_t i = 0; i < spec.thermal.size(); ++i) {
+    const ThermalSpec& ts = spec.thermal[i];
+    const std::string field = "thermal[" + std::to_string(i) + "]";
+    auto body = body_index.find(ts.body);
+    auto sensor = sensor_index.find(ts.sensor);
+    if (body == body_index.end() || M.body(body->second).num_modes == 0) {
+      diags->Error(ts.loc, field + ".body", "'" + ts.body + "' is not a flexible body",
+                   "thermal deformation acts on the modal coordinates of a flexible body");
+      continue;
+    }
+    if (sensor == sensor_index.end()) {
+      diags->Error(ts.loc, field + ".sensor", "unknown sensor '" + ts.sensor + "'");
+      continue;
+    }
+    const int n = M.body(body->second).num_modes;
+    if (ts.xi_sun.size() != n) {
+      diags->Error(ts.loc, field + ".xi_sun", "must have " + std::to_string(n) + " entries (the "
+                   "modes of '" + ts.body + "'), got " + std::to_string(ts.xi_sun.size()));
+      continue;
+    }
+    if (!es.solar_pressure) {
+      diags->Error(ts.loc, field, "thermal deformation needs the sun direction",
+                   "add 'solar_pressure: {sun_direction: [...]}' to 'environment' (pressure: 0 "
+                   "for heating without pressure)");
+      continue;
+    }
+    ThermalDeformation th;
+    th.body = body->second;
+    th.sensor = sensor->second;
+    th.normal_S = Eigen::Vector3d::Unit(ts.normal_axis);
+    th.xi_sun = ts.xi_sun;
+    M.thermal_.push_back(th);
+  }
 }
 
 }  // namespace flexdyn

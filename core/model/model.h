@@ -119,6 +119,13 @@ struct Environment {
   double density0 = 0.0, reference_altitude = 0.0, scale_height = 0.0, body_radius = 0.0;
 };
 
+/// A compiled thermal deformation model (core/dynamics/thermal_deformation.h).
+struct ThermalDeformation {
+  int body = -1, sensor = -1;
+  Eigen::Vector3d normal_S = Eigen::Vector3d::UnitZ();
+  Eigen::VectorXd xi_sun;  ///< (N)
+};
+
 /// A compiled flat plate (core/dynamics/surface_forces.h).
 struct Surface {
   std::string name;
@@ -195,6 +202,7 @@ class Model {
   const std::vector<AppliedLoad>& loads() const { return loads_; }
   const Environment& environment() const { return environment_; }
   const std::vector<Surface>& surfaces() const { return surfaces_; }
+  const std::vector<ThermalDeformation>& thermal() const { return thermal_; }
   int num_wheels() const { return static_cast<int>(wheels_.size()); }
   const std::vector<MomentumWheel>& wheels() const { return wheels_; }
   /// The controllers (core/control/control_system.h), or nullptr without `controllers:`. Their
@@ -229,6 +237,7 @@ class Model {
   std::vector<AppliedLoad> loads_;
   Environment environment_;
   std::vector<Surface> surfaces_;
+  std::vector<ThermalDeformation> thermal_;
   std::vector<MomentumWheel> wheels_;
   std::vector<std::vector<int>> wheels_on_body_;
   std::vector<std::string> aux_state_names_;

@@ -211,6 +211,17 @@ struct EnvironmentSpec {
   SourceLoc loc;
 };
 
+/// Thermal deformation of a flexible body (CR-144020 section II.E): the elastic restoring force
+/// becomes -[k](xi - xi_thermal) with xi_thermal = xi_sun max(0, n . s), n an axis of a sensor
+/// triad and s the sun direction of environment.solar_pressure (a simple sun-angle model).
+struct ThermalSpec {
+  std::string body;       ///< a flexible body
+  std::string sensor;     ///< sensor whose triad gives the sun-facing normal
+  int normal_axis = 2;    ///< 0, 1, 2 = l, m, n
+  Eigen::VectorXd xi_sun; ///< (N) thermal modal deformation in full, normal sun
+  SourceLoc loc;
+};
+
 /// A one-sided flat plate at a sensor point for solar radiation pressure and aerodynamic drag.
 struct SurfaceSpec {
   std::string name;
@@ -261,6 +272,7 @@ struct ModelSpec {
   EnvironmentSpec environment;
   std::vector<WheelSpec> wheels;
   std::vector<SurfaceSpec> surfaces;
+  std::vector<ThermalSpec> thermal;
   std::vector<control::ControllerSpec> controllers;  ///< core/control/controller_spec.h
 };
 

@@ -1,0 +1,77 @@
+// Tests of core/dynamics/thermal_deformation.cc and its compile checks. References: the
+// sun-angle law xi_sun max(0, n . s) evaluated by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/dynamics/state_derivative.h"
+#include "core/dynamics/thermal_deformation.h"
+#include "core/io/model_file.h"
+#include "core/model/model.h"
+
+namespace flexdyn::dynamics {
+namespace {
+
+std::string Text(const std::string& thermal, const std::string& sun) {
+  return R"(flexdyn_model: 1
+name: th
+bodies:
+  - {name: hub, mass: 10, inertia: {xx: 1, yy: 1, zz: 1}}
+  - name: panel
+    mass: 5
+    inertia: {xx: 1, yy: 1, zz: 1}
+    flexible:
+      modes: 2
+      modal_integrals:
+        a: [[0.1, 0], [0, 0.2], [0, 0]]
+        d0: [[0, 0], [0, 0], [0.1, 0.1]]
+      stiffness: {frequencies_hz: [1, 2]}
+hinges:
+  - {name: h1, p: {body: inertial}, q: {body: hub}, type: fixed}
+  - {name: h2, p: {body: hub, position: [1, 0, 0]}, q: {body: panel}, type: fixed}
+sensors:
+  - {name: face, body: panel, position: [0, 0, 0], misalignment: {sequence: "123", angles: [0, 90 deg, 0]}}
+thermal:
+)" + thermal + "environment:\n" + sun;
+}
+
+std::shared_ptr<const Model> Build(const std::string& text, Diagnostics* diags) {
+  const ModelSpec spec = io::ReadModelText(text, "th.yaml", diags);
+  return diags->has_errors() ? nullptr : Compile(spec, CompileOptions{}, diags);
+}
+
+TEST(ThermalDeformation, SunAngleLawAndModalForce) {
+  // The face's n axis is +x of the panel; sun at 60 deg from it, then behind it.
+  const std::string th = "  - {body: panel, sensor: face, normal: n, xi_sun: [0.02, -0.01]}\n";
+  Diagnostics diags;
+  const auto model = Build(Text(th, "  solar_pressure: {sun_direction: [0.5, 0.8660254037844386, 0], pressure: 0}\n"), &diags);
+  ASSERT_TRUE(model) << diags.FormatAll();
+  Workspace ws(*model);
+  Eigen::VectorXd ydot;
+  ASSERT_TRUE(CalcStateDerivative(*model, 0.0, model->initial_state(), &ws, &ydot).ok);
+  const Eigen::VectorXd xi_th = CalcThermalDeformation(*model, 0, ws);
+  EXPECT_NEAR(xi_th(0), 0.01, 1e-15);
+  EXPECT_NEAR(xi_th(1), -0.005, 1e-15);
+  // At xi = 0 the modal force is [k] xi_th: (2 pi)^2 * 0.01 and (4 pi)^2 * -0.005.
+  EXPECT_NEAR(ws.bodies[1].G(6), std::pow(2.0 * M_PI, 2) * 0.01, 1e-12);
+  EXPECT_NEAR(ws.bodies[1].G(7), -std::pow(4.0 * M_PI, 2) * 0.005, 1e-12);
+
+  Diagnostics dark_diags;
+  const auto dark = Build(Text(th, "  solar_pressure: {sun_direction: [-1, 0, 0], pressure: 0}\n"), &dark_diags);
+  ASSERT_TRUE(dark);
+  Workspace dark_ws(*dark);
+  ASSERT_TRUE(CalcStateDerivative(*dark, 0.0, dark->initial_state(), &dark_ws, &ydot).ok);
+  EXPECT_EQ(CalcThermalDeformation(*dark, 0, dark_ws).norm(), 0.0);
+}
+
+TEST(ThermalDeformation, CompileChecks) {
+  Diagnostics diags;
+  Build(Text("  - {body: hub, sensor: face, xi_sun: [1]}\n  - {body: panel, sensor: face, xi_sun: [1]}\n",
+             "  uniform_gravity: [0, 0, -9.81]\n"), &diags);
+  const std::string all = diags.FormatAll();
+  EXPECT_NE(all.find("thermal[0].body: 'hub' is not a flexible body"), std::string::npos) << all;
+  EXPECT_NE(all.find("thermal[1].xi_sun: must have 2 entries"), std::string::npos) << all;
+}
+
+}  // namespace
+}  // namespace flexdyn::dynamics
