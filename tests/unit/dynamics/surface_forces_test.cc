@@ -49,6 +49,23 @@ TEST(SurfaceForces, PlateOffTheReferencePointPushesAndTurns) {
   EXPECT_NEAR(G.head<2>().norm() + G.tail<2>().norm(), 0.0, 1e-15);
 }
 
+TEST(SurfaceForces, DragOnPlateOffTheReferencePoint) {
+  // The body moves at v = 5 m/s along +x through gas of density 0.01 (no orbit): the +x-facing
+  // plate at r = (0, 2, 0) feels F = -rho C_D A v^2 / 2 x = -0.01 * 2.2 * 3 * 25 / 2 x = -0.825 x
+  // and the torque r x F = +1.65 z. At zero rate: {G} = [r x F; F].
+  std::string text = std::string(kBody) + "environment:\n  atmosphere: {density: 0.01}\n";
+  text.replace(text.find("type: free}"), 11, "type: free, coordinates: {x: {rate: 5}}}");
+  const auto model = CompileText(text);
+  ASSERT_TRUE(model);
+  Workspace ws(*model);
+  Eigen::VectorXd ydot;
+  ASSERT_TRUE(CalcStateDerivative(*model, 0.0, model->initial_state(), &ws, &ydot).ok);
+  const Eigen::VectorXd& G = ws.bodies[0].G;
+  EXPECT_NEAR(G(2), 1.65, 1e-13);
+  EXPECT_NEAR(G(3), -0.825, 1e-13);
+  EXPECT_NEAR(G.head<2>().norm() + G.tail<2>().norm(), 0.0, 1e-15);
+}
+
 TEST(SurfaceForces, ExponentialAtmosphereOnTheReferenceOrbit) {
   const auto model = CompileText(std::string(kBody) + R"(environment:
   central_body: {orbit: {type: circular, radius: 7000 km}}
