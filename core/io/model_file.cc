@@ -1549,15 +1549,6 @@ void EmitMatrix3List(YAML::Emitter& out, const std::vector<Eigen::Matrix3d>& lis
   out << YAML::EndSeq;
 }
 
-void EmitTable(YAML::Emitter& out, const std::vector<double>& x, const std::vector<double>& y) {
-  out << YAML::BeginSeq;
-  for (size_t i = 0; i < x.size() && i < y.size(); ++i) {
-    out << YAML::Flow << YAML::BeginSeq << FormatNumber(x[i]) << FormatNumber(y[i])
-        << YAML::EndSeq;
-  }
-  out << YAML::EndSeq;
-}
-
 void EmitBody(YAML::Emitter& out, const BodySpec& body, SideFiles* side) {
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << body.name;
@@ -1686,37 +1677,7 @@ void EmitPoint(YAML::Emitter& out, const HingePointSpec& p) {
 
 void EmitPrescribed(YAML::Emitter& out, const TimeFunctionSpec& f) {
   out << YAML::BeginMap;
-  switch (f.kind) {
-    case TimeFunctionSpec::Kind::kConstantRate:
-      out << YAML::Key << "type" << YAML::Value << "constant_rate";
-      EmitNumber(out, "value0", f.value0);
-      EmitNumber(out, "rate", f.rate);
-      break;
-    case TimeFunctionSpec::Kind::kPolynomial:
-      out << YAML::Key << "type" << YAML::Value << "polynomial";
-      out << YAML::Key << "coefficients" << YAML::Value;
-      EmitVector(out, Eigen::Map<const Eigen::VectorXd>(f.coefficients.data(),
-                                                        static_cast<Eigen::Index>(f.coefficients.size())));
-      break;
-    case TimeFunctionSpec::Kind::kSinusoid:
-      out << YAML::Key << "type" << YAML::Value << "sinusoid";
-      EmitNumber(out, "offset", f.offset);
-      EmitNumber(out, "amplitude", f.amplitude);
-      EmitNumber(out, "frequency", f.frequency);
-      EmitNumber(out, "phase", f.phase);
-      break;
-    case TimeFunctionSpec::Kind::kSpinUp:
-      out << YAML::Key << "type" << YAML::Value << "spin_up";
-      EmitNumber(out, "value0", f.value0);
-      EmitNumber(out, "final_rate", f.final_rate);
-      EmitNumber(out, "duration", f.duration);
-      break;
-    case TimeFunctionSpec::Kind::kTable:
-      out << YAML::Key << "type" << YAML::Value << "table";
-      out << YAML::Key << "table" << YAML::Value;
-      EmitTable(out, f.table_time, f.table_value);
-      break;
-  }
+  EmitTimeFunctionKeys(out, f, "constant_rate");
   out << YAML::EndMap;
 }
 

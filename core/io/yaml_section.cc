@@ -436,6 +436,48 @@ void EmitNumber(YAML::Emitter& out, const char* key, double x) {
   out << YAML::Key << key << YAML::Value << FormatNumber(x);
 }
 
+void EmitTable(YAML::Emitter& out, const std::vector<double>& x, const std::vector<double>& y) {
+  out << YAML::BeginSeq;
+  for (size_t i = 0; i < x.size() && i < y.size(); ++i)
+    out << YAML::Flow << YAML::BeginSeq << FormatNumber(x[i]) << FormatNumber(y[i]) << YAML::EndSeq;
+  out << YAML::EndSeq;
+}
+
+void EmitTimeFunctionKeys(YAML::Emitter& out, const TimeFunctionSpec& f,
+                          const char* constant_rate_type) {
+  switch (f.kind) {
+    case TimeFunctionSpec::Kind::kConstantRate:
+      out << YAML::Key << "type" << YAML::Value << constant_rate_type;
+      EmitNumber(out, "value0", f.value0);
+      EmitNumber(out, "rate", f.rate);
+      break;
+    case TimeFunctionSpec::Kind::kPolynomial:
+      out << YAML::Key << "type" << YAML::Value << "polynomial";
+      out << YAML::Key << "coefficients" << YAML::Value;
+      EmitVector(out, Eigen::Map<const Eigen::VectorXd>(
+                          f.coefficients.data(), static_cast<Eigen::Index>(f.coefficients.size())));
+      break;
+    case TimeFunctionSpec::Kind::kSinusoid:
+      out << YAML::Key << "type" << YAML::Value << "sinusoid";
+      EmitNumber(out, "offset", f.offset);
+      EmitNumber(out, "amplitude", f.amplitude);
+      EmitNumber(out, "frequency", f.frequency);
+      EmitNumber(out, "phase", f.phase);
+      break;
+    case TimeFunctionSpec::Kind::kSpinUp:
+      out << YAML::Key << "type" << YAML::Value << "spin_up";
+      EmitNumber(out, "value0", f.value0);
+      EmitNumber(out, "final_rate", f.final_rate);
+      EmitNumber(out, "duration", f.duration);
+      break;
+    case TimeFunctionSpec::Kind::kTable:
+      out << YAML::Key << "type" << YAML::Value << "table";
+      out << YAML::Key << "table" << YAML::Value << YAML::Flow;
+      EmitTable(out, f.table_time, f.table_value);
+      break;
+  }
+}
+
 void EmitTimeFunction(YAML::Emitter& out, const LoadFunctionSpec& c) {
   using Kind = LoadFunctionSpec::Kind;
   if (c.kind == Kind::kConstant) {
@@ -460,40 +502,9 @@ void EmitTimeFunction(YAML::Emitter& out, const LoadFunctionSpec& c) {
       EmitNumber(out, "period", c.period);
       out << YAML::Key << "count" << YAML::Value << c.count;
       break;
-    case Kind::kTimeFunction: {
-      const TimeFunctionSpec& f = c.function;
-      switch (f.kind) {
-        case TimeFunctionSpec::Kind::kConstantRate:
-          out << YAML::Key << "type" << YAML::Value << "ramp";
-          EmitNumber(out, "value0", f.value0);
-          EmitNumber(out, "rate", f.rate);
-          break;
-        case TimeFunctionSpec::Kind::kPolynomial:
-          out << YAML::Key << "type" << YAML::Value << "polynomial";
-          out << YAML::Key << "coefficients" << YAML::Value;
-          EmitVector(out, Eigen::Map<const Eigen::VectorXd>(
-                              f.coefficients.data(), static_cast<Eigen::Index>(f.coefficients.size())));
-          break;
-        case TimeFunctionSpec::Kind::kSinusoid:
-          out << YAML::Key << "type" << YAML::Value << "sinusoid";
-          EmitNumber(out, "offset", f.offset);
-          EmitNumber(out, "amplitude", f.amplitude);
-          EmitNumber(out, "frequency", f.frequency);
-          EmitNumber(out, "phase", f.phase);
-          break;
-        case TimeFunctionSpec::Kind::kTable:
-        default: {
-          out << YAML::Key << "type" << YAML::Value << "table";
-          out << YAML::Key << "table" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-          for (size_t i = 0; i < f.table_time.size() && i < f.table_value.size(); ++i)
-            out << YAML::Flow << YAML::BeginSeq << FormatNumber(f.table_time[i])
-                << FormatNumber(f.table_value[i]) << YAML::EndSeq;
-          out << YAML::EndSeq;
-          break;
-        }
-      }
+    case Kind::kTimeFunction:
+      EmitTimeFunctionKeys(out, c.function, "ramp");
       break;
-    }
   }
   out << YAML::EndMap;
 }

@@ -26,6 +26,12 @@ std::string FormatNumber(double x);
 void EmitVector(YAML::Emitter& out, const Eigen::VectorXd& v);
 void EmitMatrix(YAML::Emitter& out, const Eigen::MatrixXd& m);
 void EmitNumber(YAML::Emitter& out, const char* key, double x);
+/// [[x0, y0], [x1, y1], ...].
+void EmitTable(YAML::Emitter& out, const std::vector<double>& x, const std::vector<double>& y);
+/// The type and keys of a TimeFunctionSpec into an open map; the constant-rate kind is called
+/// `constant_rate_type` ("constant_rate" for prescribed motion, "ramp" for loads).
+void EmitTimeFunctionKeys(YAML::Emitter& out, const TimeFunctionSpec& f,
+                          const char* constant_rate_type);
 /// The inverse of SectionReader::ReadTimeFunction.
 void EmitTimeFunction(YAML::Emitter& out, const LoadFunctionSpec& f);
 

@@ -46,6 +46,24 @@ inline io::ResultsTable SimulateText(const std::string& name, const std::string&
   return SimulateFile(model, name, extra_args);
 }
 
+/// Largest |x_i|.
+inline double MaxAbs(const std::vector<double>& x) {
+  double m = 0.0;
+  for (double v : x) m = std::max(m, std::abs(v));
+  return m;
+}
+
+/// The `flexible:` lines of the FE boom of samples/hub_appendage.yaml (3 m, six clamped modes,
+/// samples/data/appendage_boom) with absolute side-file paths, indented for a body item; the
+/// caller adds stiffness-dependent extras (damping, initial values) after it.
+inline std::string AppendageBoomFlexible() {
+  const std::string d = SourcePath("samples/data/appendage_boom/");
+  return "    flexible:\n      modes: 6\n      finite_element:\n        nodes: {file: " + d +
+         "nodes.txt}\n        mass_matrix: {file: " + d + "mass.txt}\n        mode_shapes: {file: " +
+         d + "modes.txt}\n        dof_order: node\n      stiffness: {matrix: {file: " + d +
+         "stiffness.txt}}\n";
+}
+
 /// Largest |v_i - v_0| over the columns a, b, c (e.g. the components of H).
 inline double MaxComponentDrift(const io::ResultsTable& r, const char* a, const char* b,
                                 const char* c) {

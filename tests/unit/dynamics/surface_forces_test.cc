@@ -8,15 +8,14 @@
 #include "core/dynamics/surface_forces.h"
 #include "core/io/model_file.h"
 #include "core/model/model.h"
+#include "unit/compile_text.h"
 
 namespace flexdyn::dynamics {
 namespace {
 
 std::shared_ptr<const Model> CompileText(const std::string& text) {
   Diagnostics diags;
-  const ModelSpec spec = io::ReadModelText(text, "surfaces.yaml", &diags);
-  EXPECT_FALSE(diags.has_errors()) << diags.FormatAll();
-  std::shared_ptr<const Model> model = Compile(spec, CompileOptions{}, &diags);
+  std::shared_ptr<const Model> model = test::CompileModelText(text, &diags, "surfaces.yaml");
   EXPECT_TRUE(model) << diags.FormatAll();
   return model;
 }

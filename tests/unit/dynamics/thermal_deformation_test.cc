@@ -8,6 +8,7 @@
 #include "core/dynamics/thermal_deformation.h"
 #include "core/io/model_file.h"
 #include "core/model/model.h"
+#include "unit/compile_text.h"
 
 namespace flexdyn::dynamics {
 namespace {
@@ -35,16 +36,11 @@ thermal:
 )" + thermal + "environment:\n" + sun;
 }
 
-std::shared_ptr<const Model> Build(const std::string& text, Diagnostics* diags) {
-  const ModelSpec spec = io::ReadModelText(text, "th.yaml", diags);
-  return diags->has_errors() ? nullptr : Compile(spec, CompileOptions{}, diags);
-}
-
 TEST(ThermalDeformation, SunAngleLawAndModalForce) {
   // The face's n axis is +x of the panel; sun at 60 deg from it, then behind it.
   const std::string th = "  - {body: panel, sensor: face, normal: n, xi_sun: [0.02, -0.01]}\n";
   Diagnostics diags;
-  const auto model = Build(Text(th, "  solar_pressure: {sun_direction: [0.5, 0.8660254037844386, 0], pressure: 0}\n"), &diags);
+  const auto model = test::CompileModelText(Text(th, "  solar_pressure: {sun_direction: [0.5, 0.8660254037844386, 0], pressure: 0}\n"), &diags);
   ASSERT_TRUE(model) << diags.FormatAll();
   Workspace ws(*model);
   Eigen::VectorXd ydot;
@@ -57,7 +53,7 @@ TEST(ThermalDeformation, SunAngleLawAndModalForce) {
   EXPECT_NEAR(ws.bodies[1].G(7), -std::pow(4.0 * M_PI, 2) * 0.005, 1e-12);
 
   Diagnostics dark_diags;
-  const auto dark = Build(Text(th, "  solar_pressure: {sun_direction: [-1, 0, 0], pressure: 0}\n"), &dark_diags);
+  const auto dark = test::CompileModelText(Text(th, "  solar_pressure: {sun_direction: [-1, 0, 0], pressure: 0}\n"), &dark_diags);
   ASSERT_TRUE(dark);
   Workspace dark_ws(*dark);
   ASSERT_TRUE(CalcStateDerivative(*dark, 0.0, dark->initial_state(), &dark_ws, &ydot).ok);
@@ -66,7 +62,7 @@ TEST(ThermalDeformation, SunAngleLawAndModalForce) {
 
 TEST(ThermalDeformation, CompileChecks) {
   Diagnostics diags;
-  Build(Text("  - {body: hub, sensor: face, xi_sun: [1]}\n  - {body: panel, sensor: face, xi_sun: [1]}\n",
+  test::CompileModelText(Text("  - {body: hub, sensor: face, xi_sun: [1]}\n  - {body: panel, sensor: face, xi_sun: [1]}\n",
              "  uniform_gravity: [0, 0, -9.81]\n"), &diags);
   const std::string all = diags.FormatAll();
   EXPECT_NE(all.find("thermal[0].body: 'hub' is not a flexible body"), std::string::npos) << all;

@@ -12,12 +12,6 @@
 namespace flexdyn::test {
 namespace {
 
-double MaxAbs(const std::vector<double>& x) {
-  double m = 0.0;
-  for (double v : x) m = std::max(m, std::abs(v));
-  return m;
-}
-
 // Reference: conservation of angular momentum. Without the gravity gradient every torque is
 // internal (wheel motors, array root forces), so H must stay at its initial value while the
 // controller moves momentum from the wheels into the slewing bus and arrays and back.

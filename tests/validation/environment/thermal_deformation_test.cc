@@ -24,15 +24,7 @@ name: thermal_boom
 simulation: {t_end: 20 s, output_step: 0.02 s, rtol: 1e-11, atol: 1e-14, method: bdf}
 bodies:
   - name: boom
-    flexible:
-      modes: 6
-      finite_element:
-        nodes: {file: )" + SourcePath("samples/data/appendage_boom/nodes.txt") + R"(}
-        mass_matrix: {file: )" + SourcePath("samples/data/appendage_boom/mass.txt") + R"(}
-        mode_shapes: {file: )" + SourcePath("samples/data/appendage_boom/modes.txt") + R"(}
-        dof_order: node
-      stiffness: {matrix: {file: )" + SourcePath("samples/data/appendage_boom/stiffness.txt") + R"(}}
-      damping: {ratios: [0.02, 0.02, 0.02, 0.02, 0.02, 0.02]}
+)" + AppendageBoomFlexible() + R"(      damping: {ratios: [0.02, 0.02, 0.02, 0.02, 0.02, 0.02]}
 hinges:
   - {name: clamp, p: {body: inertial}, q: {body: boom, fe_node: 0}, type: fixed}
 sensors:

@@ -90,12 +90,6 @@ TEST(SpinningBeam, ConventionalFormulationShowsOnlySpinSoftening) {
   EXPECT_NEAR(flap / kW0Flap, 1.0, 1e-3);
 }
 
-double MaxAbs(const std::vector<double>& v) {
-  double m = 0.0;
-  for (double x : v) m = std::max(m, std::abs(x));
-  return m;
-}
-
 TEST(SpinUpBeam, BoundedWithStiffeningDivergentWithout) {
   const io::ResultsTable stiff = SimulateSample("samples/spin_up_beam.yaml", "spin_up");
   ASSERT_EQ(stiff.column("t").back(), 30.0);

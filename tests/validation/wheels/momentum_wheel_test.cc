@@ -12,12 +12,6 @@
 namespace flexdyn::test {
 namespace {
 
-double MaxAbs(const std::vector<double>& x) {
-  double m = 0.0;
-  for (double v : x) m = std::max(m, std::abs(v));
-  return m;
-}
-
 // Reference: a bus free to turn about z only (I_z, locked wheel included) with a wheel along z
 // under a constant motor torque T. H_z = I_z w + J_s theta_dot = 0 and J_s (w_dot + theta_ddot)
 // = T give w(t) = -T t / (I_z - J_s), theta_dot(t) = T t I_z / (J_s (I_z - J_s)).
@@ -217,15 +211,7 @@ simulation: {t_end: 40 s, output_step: 0.05 s, rtol: 1e-11, atol: 1e-13}
 bodies:
   - {name: hub, mass: 150 kg, center_of_mass: [0.02, -0.01, 0.05], inertia: {xx: 40, yy: 35, zz: 25, xy: 0.5}}
   - name: boom
-    flexible:
-      modes: 6
-      finite_element:
-        nodes: {file: )" + SourcePath("samples/data/appendage_boom/nodes.txt") + R"(}
-        mass_matrix: {file: )" + SourcePath("samples/data/appendage_boom/mass.txt") + R"(}
-        mode_shapes: {file: )" + SourcePath("samples/data/appendage_boom/modes.txt") + R"(}
-        dof_order: node
-      stiffness: {matrix: {file: )" + SourcePath("samples/data/appendage_boom/stiffness.txt") + R"(}}
-      initial: {xi: [0.01, -0.01, 0, 0, 0, 0], xi_dot: [0, 0.02, 0, 0, 0, 0]}
+)" + AppendageBoomFlexible() + R"(      initial: {xi: [0.01, -0.01, 0, 0, 0, 0], xi_dot: [0, 0.02, 0, 0, 0, 0]}
 hinges:
   - name: float
     p: {body: inertial}
