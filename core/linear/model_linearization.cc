@@ -256,9 +256,10 @@ bool FindModelEquilibrium(const Model& model, double t, Eigen::VectorXd* y,
   StateMap map(model, t, *y);
   dynamics::Workspace ws(model);
   const Eigen::VectorXd y_dot0 = EvalModel(model, t, map.y_ref(), u_none, &ws);
-  // Unknowns: quaternion rotations, and the positions and auxiliary states that are at rest;
-  // positions (and auxiliary states) that move steadily and all speeds are held.
-  // Residual: the speed rates and the rates of the auxiliary states at rest.
+  // Unknowns: quaternion rotations, and the positions and position-like auxiliary states (wheel
+  // angles, controller states) that are at rest; those that move steadily and all speeds (wheel
+  // spin rates included) are held. Residual: the speed rates and the rates of the position-like
+  // auxiliary states at rest.
   constexpr double kRestRate = 1e-10;
   std::vector<int> unknowns(map.rotation_z().begin(), map.rotation_z().end());
   for (int r : map.rotation_z()) unknowns.insert(unknowns.end(), {r + 1, r + 2});
@@ -268,8 +269,9 @@ bool FindModelEquilibrium(const Model& model, double t, Eigen::VectorXd* y,
     const int zi = map.z_index(i);
     if (zi < 0) continue;
     const bool at_rest = std::abs(y_dot0(i)) <= kRestRate;
-    const bool is_speed = i >= nq && i < nq + ns;
-    if ((i < nq || i >= aux) && at_rest) unknowns.push_back(zi);
+    const bool is_speed = (i >= nq && i < nq + ns) || (i >= aux && model.aux_state_is_speed(i - aux));
+    const bool position_like = !is_speed;
+    if (position_like && at_rest) unknowns.push_back(zi);
     if (is_speed || (i >= aux && at_rest)) {
       residual_rows.push_back(i);
       residual_names.push_back(names[i]);

@@ -56,6 +56,7 @@ void CompileControllers(const ModelSpec& spec, Model* model, Diagnostics* diags)
   if (!M.control_) return;
   const std::vector<std::string>& names = M.control_->continuous_state_names();
   M.aux_state_names_.insert(M.aux_state_names_.end(), names.begin(), names.end());
+  M.aux_state_is_speed_.insert(M.aux_state_is_speed_.end(), names.size(), false);
   const Eigen::VectorXd x0 = M.control_->InitialContinuousState();
   Eigen::VectorXd aux(M.aux_initial_state_.size() + x0.size());
   aux << M.aux_initial_state_, x0;

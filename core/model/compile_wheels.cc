@@ -116,9 +116,11 @@ void CompileWheels(const ModelSpec& spec, Model* model, Diagnostics* diags) {
     w.dynamic_imbalance = ws.dynamic_imbalance;
     w.aux_index = n_aux;
     M.aux_state_names_.push_back("wheel." + w.name + ".angle");
+    M.aux_state_is_speed_.push_back(false);
     initial(n_aux++) = w.angle0;
     if (!w.constant_speed) {
       M.aux_state_names_.push_back("wheel." + w.name + ".speed");
+      M.aux_state_is_speed_.push_back(true);
       initial(n_aux++) = w.speed0;
     }
     M.wheels_on_body_[w.body].push_back(M.num_wheels());

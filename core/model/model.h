@@ -174,6 +174,9 @@ class Model {
   int num_states() const { return num_q_ + num_independent_speeds() + num_aux_states(); }
   int num_aux_states() const { return static_cast<int>(aux_state_names_.size()); }
   int aux_state_offset() const { return num_q_ + num_independent_speeds(); }
+  /// True if auxiliary state k (0-based within the auxiliary states) is a speed (a wheel's spin
+  /// rate) rather than a position-like state (spin angle, controller state).
+  bool aux_state_is_speed(int k) const { return aux_state_is_speed_.at(k); }
   int num_constraints() const { return num_constraints_; }
   int max_body_size() const { return max_body_size_; }
 
@@ -241,6 +244,7 @@ class Model {
   std::vector<MomentumWheel> wheels_;
   std::vector<std::vector<int>> wheels_on_body_;
   std::vector<std::string> aux_state_names_;
+  std::vector<bool> aux_state_is_speed_;
   Eigen::VectorXd aux_initial_state_;
   int num_wheel_states_ = 0;
   std::shared_ptr<const control::ControlSystem> control_;

@@ -553,14 +553,33 @@ wheels:
   - {name: rw, sensor: mount, spin_axis: m, spin_inertia: 0.5, transverse_inertia: 0.3,
      constant_speed: true, initial_speed: )" << h / J_s << "}\n";
     const linear::StateSpace g = LinearizeSample(path, linear::OperatingPointRequest::Kind::kInitialState);
+    // The same with a free (variable-speed, torque-free) wheel about the equilibrium the program
+    // finds: the wheel's spin rate is a speed and must be held (to first order the criterion is
+    // the same, h entering the nutation equations only at second order).
+    const std::string free_path = ScratchPath("plant_gyrostat_free_wheel.yaml");
+    std::ofstream(free_path) << R"(flexdyn_model: 1
+name: plant_gyrostat_free_wheel
+bodies:
+  - {name: bus, mass: 500 kg, inertia: {xx: 400, yy: 300, zz: 200}}
+hinges:
+  - {name: float, p: {body: inertial}, q: {body: bus}, type: free, coordinates: {theta2: {rate: 0.5}}}
+sensors:
+  - {name: mount, body: bus, position: [0, 0, 0]}
+wheels:
+  - {name: rw, sensor: mount, spin_axis: m, spin_inertia: 0.5, transverse_inertia: 0.3, initial_speed: )"
+                         << h / J_s << "}\n";
+    const linear::StateSpace gf = LinearizeSample(free_path, linear::OperatingPointRequest::Kind::kEquilibrium);
     const double lambda2 = -(I2 * W + h - I3 * W) * (I2 * W + h - I1 * W) / (I1 * I3);
     const cd expected = lambda2 < 0.0 ? cd(0.0, std::sqrt(-lambda2)) : cd(std::sqrt(lambda2), 0.0);
-    const Eigen::VectorXcd eig = g.A.eigenvalues();
-    double nearest = 1e300;
-    for (Eigen::Index i = 0; i < eig.size(); ++i) nearest = std::min(nearest, std::abs(eig(i) - expected));
-    std::printf("gyrostat h = %.1f h_crit: nutation eigenvalue %s, nearest computed at %.2e\n",
-                factor, lambda2 < 0.0 ? "imaginary" : "real", nearest);
-    EXPECT_LT(nearest, 1e-6 * std::abs(expected));
+    for (const linear::StateSpace* sys_g : {&g, &gf}) {
+      const Eigen::VectorXcd eig = sys_g->A.eigenvalues();
+      double nearest = 1e300;
+      for (Eigen::Index i = 0; i < eig.size(); ++i) nearest = std::min(nearest, std::abs(eig(i) - expected));
+      std::printf("gyrostat h = %.1f h_crit (%s wheel): nutation eigenvalue %s, nearest computed at %.2e\n",
+                  factor, sys_g == &g ? "constant-speed" : "free", lambda2 < 0.0 ? "imaginary" : "real",
+                  nearest);
+      EXPECT_LT(nearest, 1e-6 * std::abs(expected));
+    }
   }
 }
 
