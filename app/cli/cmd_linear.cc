@@ -110,6 +110,13 @@ lin::StateSpace LoadSystem(const Common& c, std::string* source_note) {
     options.significant_digits = c.digits;
     lin::LinearizationReport report;
     ok = lin::LinearizeModel(req, &options, &sys, &report, &diagnostics);
+    if (ok && !report.converged) {
+      // The matrices are still written, but the user must know they may be inaccurate.
+      std::cerr << "flexdyn-cli: warning: the " << c.method << " linearization did not reach the "
+                << "requested accuracy in " << report.messages.size() << " column(s)";
+      if (!report.messages.empty()) std::cerr << ", e.g. " << report.messages.front();
+      std::cerr << (c.method == "report" ? " (try the default --method richardson)" : "") << "\n";
+    }
     if (ok && source_note != nullptr) {
       *source_note = std::string("{\"method\": ") + JsonString(c.method) +
                      ", \"converged\": " + (report.converged ? "true" : "false") +

@@ -1,6 +1,7 @@
 #include "core/linear/linearize.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -63,6 +64,11 @@ Eigen::VectorXd ReportColumn(Evaluator& F, const Eigen::VectorXd& v0, const Eige
   *converged = false;
   *halvings = 0;
   Eigen::VectorXd est = prev;
+  // Without convergence the column is the estimate that changed least between two halvings, not
+  // the last one: halving on past the truncation/round-off crossover only adds round-off.
+  Eigen::VectorXd best = est, best_prev = prev;
+  double best_change = std::numeric_limits<double>::infinity();
+  double best_step = delta;
   for (int h = 1; h <= o.max_halvings; ++h) {
     delta *= 0.5;
     f1 = fh;       // old eta = 1/2 is the new eta = 1
@@ -82,7 +88,19 @@ Eigen::VectorXd ReportColumn(Evaluator& F, const Eigen::VectorXd& v0, const Eige
       *converged = true;
       break;
     }
+    const double change = (est - prev).lpNorm<Eigen::Infinity>();
+    if (change < best_change) {
+      best_change = change;
+      best = est;
+      best_prev = prev;
+      best_step = delta;
+    }
     prev = est;
+  }
+  if (!*converged) {
+    est = best;
+    prev = best_prev;
+    delta = best_step;
   }
   *step = delta;
   *error = (est - prev).cwiseAbs() / 3.0;  // O(delta^2) error: the last change / (4 - 1)
@@ -219,9 +237,13 @@ StateSpace Linearize(const DynamicsFunction& f, double t, const Eigen::VectorXd&
     rep.error_estimate.col(j) = err;
     if (!ok) {
       rep.converged = false;
-      const std::string var = j < n ? "state " + std::to_string(j + 1) : "input " + std::to_string(j - n + 1);
-      rep.messages.push_back("linearization column for " + var + " did not reach the requested accuracy (max error estimate " +
-                             std::to_string(err.maxCoeff()) + ")");
+      const std::string var = j < n ? "state " + (j < static_cast<int>(state_names.size()) ? "'" + state_names[j] + "'" : std::to_string(j + 1))
+                                    : "input " + (j - n < static_cast<int>(input_names.size()) ? "'" + input_names[j - n] + "'" : std::to_string(j - n + 1));
+      char detail[96];
+      std::snprintf(detail, sizeof(detail), "max error estimate %.3g, last step %.3g, %d halvings",
+                    err.maxCoeff(), step, halvings);
+      rep.messages.push_back("linearization column for " + var +
+                             " did not reach the requested accuracy (" + detail + ")");
     }
   }
   rep.num_evaluations = F.count();

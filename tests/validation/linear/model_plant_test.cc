@@ -424,7 +424,8 @@ TEST(ModelPlant, LinearMatchesNonlinearGravityGradient) {
 // ---- 5. Report method vs Richardson -------------------------------------------------------
 // Worst difference between the two linearizations, per column of [A B; C D] relative to that
 // column's largest Richardson entry.
-double CompareMethods(const std::string& path, linear::StateSpace* rich_out) {
+double CompareMethods(const std::string& path, linear::StateSpace* rich_out,
+                      bool report_converges = true) {
   linear::LinearizationOptions rep_opt;
   rep_opt.method = linear::LinearizationOptions::Method::kReportQuadratic;
   rep_opt.significant_digits = 5;
@@ -432,7 +433,7 @@ double CompareMethods(const std::string& path, linear::StateSpace* rich_out) {
   const auto kind = linear::OperatingPointRequest::Kind::kEquilibrium;
   const linear::StateSpace rep = LinearizeSample(path, kind, &rep_opt, &rep_report);
   const linear::StateSpace rich = LinearizeSample(path, kind, nullptr, &rich_report);
-  EXPECT_TRUE(rep_report.converged) << path;
+  EXPECT_EQ(rep_report.converged, report_converges) << path;
   EXPECT_TRUE(rich_report.converged) << path;
   Eigen::MatrixXd P(rep.num_states() + rep.num_outputs(), rep.num_states() + rep.num_inputs());
   Eigen::MatrixXd Q(rich.num_states() + rich.num_outputs(), rich.num_states() + rich.num_inputs());
@@ -464,6 +465,12 @@ TEST(ModelPlant, ReportMethodAgreesWithRichardson) {
   const Eigen::MatrixXd A21 = rich.A.bottomLeftCorner(kLinks, kLinks);
   EXPECT_LT((A21 + M.inverse() * K).norm() / (M.inverse() * K).norm(), 1e-8);
   EXPECT_LT(CompareMethods(SourcePath("samples/gravity_gradient_satellite.yaml"), &rich), 1e-5);
+  // The spinning beam's modal rows carry entries that are zero up to truncation error: the
+  // per-element test never settles on them, so the report method does not converge there; it
+  // must then return its least-changing estimate (not the last one, at round-off), which still
+  // agrees to ~5 digits. Before that fix its bending frequencies were 70.7 and 80.2 rad/s
+  // instead of 24.8 and 48.2.
+  EXPECT_LT(CompareMethods(SourcePath("samples/spinning_beam.yaml"), &rich, false), 1e-5);
 }
 
 // ---- CLI end to end -------------------------------------------------------------------------
