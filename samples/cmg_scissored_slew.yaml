@@ -3,7 +3,8 @@
 # opposite angles) slews the bus 5 deg about y. The pair's momentum 2 h sin(delta) stays along y,
 # so the bus comes to rest at the end of the slew. An attitude loop commands the gimbal rate
 # delta_dot = (kp e + kd w_y) / (2 h) (the pair's output torque is -2 h cos(delta) delta_dot along
-# y); rate servos drive each gimbal motor (equal and opposite loads on gimbal and bus).
+# y); each gimbal is a commanded hinge coordinate on a first-order rate servo (time constant
+# 20 ms, docs/model-format.md "Commanded coordinates"); its motor torque is lambda.axis<k>.theta3.
 # tests/validation/control/cmg_slew_test.cc checks H, the slew and the scissor symmetry.
 flexdyn_model: 1
 name: cmg_scissored_slew
@@ -25,22 +26,27 @@ bodies:
     inertia: {xx: 0.4, yy: 0.3, zz: 0.3}
 hinges:
   - {name: float, p: {body: inertial}, q: {body: bus}, type: free}
-  - {name: axis1, p: {body: bus, position: [0, 0.5, -0.6]}, q: {body: gimbal1}, type: revolute, axis: 3}
-  - {name: axis2, p: {body: bus, position: [0, -0.5, -0.6]}, q: {body: gimbal2}, type: revolute, axis: 3}
+  - name: axis1
+    p: {body: bus, position: [0, 0.5, -0.6]}
+    q: {body: gimbal1}
+    type: revolute
+    axis: 3
+    coordinates:
+      theta3: {mode: commanded, servo_time_constant: 20 ms, rate_limit: 1 rad/s}
+  - name: axis2
+    p: {body: bus, position: [0, -0.5, -0.6]}
+    q: {body: gimbal2}
+    type: revolute
+    axis: 3
+    coordinates:
+      theta3: {mode: commanded, servo_time_constant: 20 ms, rate_limit: 1 rad/s}
 sensors:
   - {name: st, body: bus, position: [0, 0, 0]}
-  - {name: pivot1, body: bus, position: [0, 0.5, -0.6]}
-  - {name: pivot2, body: bus, position: [0, -0.5, -0.6]}
-  - {name: g1, body: gimbal1, position: [0, 0, 0], relative_to: pivot1}
-  - {name: g2, body: gimbal2, position: [0, 0, 0], relative_to: pivot2}
+  - {name: g1, body: gimbal1, position: [0, 0, 0]}
+  - {name: g2, body: gimbal2, position: [0, 0, 0]}
 wheels:
   - {name: rotor1, sensor: g1, spin_axis: l, spin_inertia: 0.05, transverse_inertia: 0.03, constant_speed: true, initial_speed: 1000 rad/s}
   - {name: rotor2, sensor: g2, spin_axis: l, spin_inertia: 0.05, transverse_inertia: 0.03, constant_speed: true, initial_speed: -1000 rad/s}
-loads:
-  - {name: motor1, sensor: g1}
-  - {name: reaction1, sensor: pivot1}
-  - {name: motor2, sensor: g2}
-  - {name: reaction2, sensor: pivot2}
 controllers:
   - name: acs
     blocks:
@@ -49,14 +55,7 @@ controllers:
       - {name: error, type: sum, input: [sensor.st.q_y, sensor.st.q_y, ref], signs: "++-"}
       # delta_dot command = (kp e + kd w_y) / (2 h), kp = 10 N m/rad, kd = 160 N m s/rad, h = 50 N m s
       - {name: rate_cmd, type: gain, gain: [[0.1, 1.6]], input: [error, sensor.st.w_y]}
-      - {name: rate1, type: sum, input: [sensor.g1.w_z, sensor.pivot1.w_z], signs: "+-"}
-      - {name: rate2, type: sum, input: [sensor.g2.w_z, sensor.pivot2.w_z], signs: "+-"}
-      - {name: servo1, type: sum, input: [rate_cmd, rate1], signs: [200, -200]}    # 200 N m s/rad: stiff against the gyroscopic torque h w
-      - {name: servo2, type: sum, input: [rate_cmd, rate2], signs: [-200, -200]}   # gimbal 2 opposite
-      - {name: servo1_reaction, type: gain, gain: -1, input: servo1}
-      - {name: servo2_reaction, type: gain, gain: -1, input: servo2}
+      - {name: rate_cmd2, type: gain, gain: -1, input: rate_cmd}              # gimbal 2 opposite
     outputs:
-      load.motor1.torque_z: servo1
-      load.reaction1.torque_z: servo1_reaction
-      load.motor2.torque_z: servo2
-      load.reaction2.torque_z: servo2_reaction
+      hinge.axis1.theta3.rate: rate_cmd
+      hinge.axis2.theta3.rate: rate_cmd2

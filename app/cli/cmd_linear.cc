@@ -21,7 +21,9 @@
 #include "core/linear/eigen_analysis.h"
 #include "core/linear/frequency_response.h"
 #include "core/linear/linearize.h"
+#include "core/io/model_file.h"
 #include "core/linear/margins.h"
+#include "core/linear/mode_deformation.h"
 #include "core/linear/model_linearization.h"
 #include "core/linear/plant_controller.h"
 #include "core/linear/root_locus.h"
@@ -49,6 +51,7 @@ struct Common {
   std::string out_file;
   std::string partition_file;
   std::string type;
+  std::vector<std::string> feedback;  // Type VII feedback channels (MODEL with roles)
   std::string method = "richardson";
   int digits = 5;
 };
@@ -76,7 +79,43 @@ void AddChannelOptions(CLI::App* cmd, Common* c) {
   cmd->add_option("--input", c->input, "input by name or 1-based index (typed: R_T/R_s channel)");
   cmd->add_option("--output", c->output, "output by name or 1-based index (typed: Z state)");
   cmd->add_option("--partition", c->partition_file, "plant/controller partition file (YAML) for --type");
-  cmd->add_option("--type", c->type, "report transfer-function type I..VII (needs --partition)");
+  cmd->add_option("--type", c->type,
+                  "report transfer-function type I..VII (--ss/--mat/--json: needs --partition; "
+                  "MODEL: from the controllers' roles, or --partition on the closed loop)");
+  cmd->add_option("--feedback", c->feedback,
+                  "--type VII on a MODEL: control outputs (B) that keep feeding back (repeatable)");
+}
+
+lin::OperatingPointRequest MakeRequest(const Common& c) {
+  lin::OperatingPointRequest req;
+  req.model_path = c.model;
+  if (c.at_time_s >= 0.0) {
+    req.kind = lin::OperatingPointRequest::Kind::kAtTime;
+    req.at_time_s = c.at_time_s;
+  } else if (!c.state_file.empty()) {
+    req.kind = lin::OperatingPointRequest::Kind::kStateFile;
+    req.state_file = c.state_file;
+  } else if (c.equilibrium) {
+    req.kind = lin::OperatingPointRequest::Kind::kEquilibrium;
+  }
+  return req;
+}
+
+lin::LinearizationOptions MakeLinearizationOptions(const Common& c) {
+  lin::LinearizationOptions options;
+  options.method = c.method == "report" ? lin::LinearizationOptions::Method::kReportQuadratic
+                                        : lin::LinearizationOptions::Method::kRichardson;
+  options.significant_digits = c.digits;
+  return options;
+}
+
+void WarnIfNotConverged(const Common& c, const lin::LinearizationReport& report) {
+  if (report.converged) return;
+  // The matrices are still used, but the user must know they may be inaccurate.
+  std::cerr << "flexdyn-cli: warning: the " << c.method << " linearization did not reach the "
+            << "requested accuracy in " << report.messages.size() << " column(s)";
+  if (!report.messages.empty()) std::cerr << ", e.g. " << report.messages.front();
+  std::cerr << (c.method == "report" ? " (try the default --method richardson)" : "") << "\n";
 }
 
 lin::StateSpace LoadSystem(const Common& c, std::string* source_note) {
@@ -93,30 +132,10 @@ lin::StateSpace LoadSystem(const Common& c, std::string* source_note) {
     throw CommandError("--at-time, --state and --equilibrium choose where a MODEL is linearized");
   }
   if (!c.model.empty()) {
-    lin::OperatingPointRequest req;
-    req.model_path = c.model;
-    if (c.at_time_s >= 0.0) {
-      req.kind = lin::OperatingPointRequest::Kind::kAtTime;
-      req.at_time_s = c.at_time_s;
-    } else if (!c.state_file.empty()) {
-      req.kind = lin::OperatingPointRequest::Kind::kStateFile;
-      req.state_file = c.state_file;
-    } else if (c.equilibrium) {
-      req.kind = lin::OperatingPointRequest::Kind::kEquilibrium;
-    }
-    lin::LinearizationOptions options;
-    options.method = c.method == "report" ? lin::LinearizationOptions::Method::kReportQuadratic
-                                          : lin::LinearizationOptions::Method::kRichardson;
-    options.significant_digits = c.digits;
+    const lin::LinearizationOptions options = MakeLinearizationOptions(c);
     lin::LinearizationReport report;
-    ok = lin::LinearizeModel(req, &options, &sys, &report, &diagnostics);
-    if (ok && !report.converged) {
-      // The matrices are still written, but the user must know they may be inaccurate.
-      std::cerr << "flexdyn-cli: warning: the " << c.method << " linearization did not reach the "
-                << "requested accuracy in " << report.messages.size() << " column(s)";
-      if (!report.messages.empty()) std::cerr << ", e.g. " << report.messages.front();
-      std::cerr << (c.method == "report" ? " (try the default --method richardson)" : "") << "\n";
-    }
+    ok = lin::LinearizeModel(MakeRequest(c), &options, &sys, &report, &diagnostics);
+    if (ok) WarnIfNotConverged(c, report);
     if (ok && source_note != nullptr) {
       *source_note = std::string("{\"method\": ") + JsonString(c.method) +
                      ", \"converged\": " + (report.converged ? "true" : "false") +
@@ -135,12 +154,44 @@ lin::StateSpace LoadSystem(const Common& c, std::string* source_note) {
   return sys;
 }
 
+// A typed transfer function of a MODEL from its controllers' roles (plant and controller
+// linearized separately, docs/linear-analysis.md "Plant/controller partition of a model").
+lin::StateSpace SelectModelTyped(const Common& c, std::vector<std::string>* warnings, std::string* type_name) {
+  if (c.input.empty() || c.output.empty()) throw CommandError("--type needs --input and --output");
+  const lin::TransferFunctionType type = lin::ParseTransferFunctionType(c.type);
+  if (!c.feedback.empty() && type != lin::TransferFunctionType::kVII) {
+    throw CommandError("--feedback is used with --type VII");
+  }
+  const int points = (c.at_time_s >= 0.0) + (!c.state_file.empty()) + c.equilibrium;
+  if (points > 1) throw CommandError("give at most one of --at-time, --state, --equilibrium");
+  Diagnostics diagnostics;
+  const lin::LinearizationOptions options = MakeLinearizationOptions(c);
+  lin::LinearizationReport report;
+  lin::PlantControllerLoop loop;
+  if (!lin::LinearizeModelPlantController(MakeRequest(c), &options, &loop, &report, &diagnostics) ||
+      diagnostics.has_errors()) {
+    throw CommandError("cannot read the model:\n" + diagnostics.FormatAll());
+  }
+  WarnIfNotConverged(c, report);
+  for (const std::string& f : c.feedback) {
+    loop.feedback_channels.push_back(lin::ResolveChannel(loop.control_output_names(), f, "control output"));
+  }
+  if (warnings != nullptr) *warnings = loop.warnings;
+  if (type_name != nullptr) *type_name = lin::ToString(type);
+  return lin::MakeTypedTransferFunction(loop, type, c.input, c.output);
+}
+
 // The SISO system the command works on: a typed report transfer function, or one input/output
 // channel of the model.
 lin::StateSpace SelectSiso(const Common& c, const lin::StateSpace& sys, std::vector<std::string>* warnings,
                            std::string* type_name) {
   if (!c.type.empty()) {
-    if (c.partition_file.empty()) throw CommandError("--type needs --partition FILE");
+    if (c.partition_file.empty()) {
+      throw CommandError("--type needs --partition FILE (or a MODEL whose controllers give the partition)");
+    }
+    if (!c.feedback.empty()) {
+      throw CommandError("--feedback is for a MODEL's roles; with --partition list feedback_channels in the file");
+    }
     if (c.input.empty() || c.output.empty()) throw CommandError("--type needs --input and --output");
     Diagnostics diagnostics;
     lin::PartitionSpec spec;
@@ -154,6 +205,7 @@ lin::StateSpace SelectSiso(const Common& c, const lin::StateSpace& sys, std::vec
     return lin::MakeTypedTransferFunction(pc, type, c.input, c.output);
   }
   if (!c.partition_file.empty()) throw CommandError("--partition is used with --type I..VII");
+  if (!c.feedback.empty()) throw CommandError("--feedback is used with --type VII");
   if (c.input.empty() && sys.num_inputs() != 1) {
     throw CommandError("the model has " + std::to_string(sys.num_inputs()) + " inputs: choose one with --input");
   }
@@ -164,6 +216,18 @@ lin::StateSpace SelectSiso(const Common& c, const lin::StateSpace& sys, std::vec
   const int out = c.output.empty() ? 0 : lin::ResolveChannel(sys.output_names, c.output, "output");
   if (type_name != nullptr) *type_name = "channel";
   return lin::SelectChannel(sys, in, out);
+}
+
+// The SISO system of tf/freqresp/margins/rlocus: a MODEL with --type and no --partition goes
+// through the controllers' roles; everything else is loaded and then selected.
+lin::StateSpace LoadSiso(const Common& c, std::vector<std::string>* warnings, std::string* type_name) {
+  if (!c.model.empty() && !c.type.empty() && c.partition_file.empty()) {
+    const int sources = (!c.ss_prefix.empty()) + (!c.mat_file.empty()) + (!c.json_file.empty());
+    if (sources != 0) throw CommandError("give exactly one model: MODEL, --ss PREFIX, --mat FILE or --json FILE");
+    return SelectModelTyped(c, warnings, type_name);
+  }
+  const lin::StateSpace sys = LoadSystem(c, nullptr);
+  return SelectSiso(c, sys, warnings, type_name);
 }
 
 // Writes `text` to --out or stdout.
@@ -268,17 +332,55 @@ void RegisterLinearize(CLI::App& app, int* exit_code) {
   });
 }
 
+// Mode shapes of a MODEL's flexible bodies (core/linear/mode_deformation.h), long CSV:
+// mode,body,node,x_m,y_m,z_m,component,re,im with component x, y, z (m), rx, ry, rz (rad) at each
+// FE node, and xi1.. (node and position empty) for the modal amplitudes of every flexible body.
+void WriteModeDeformations(const Common& c, const lin::StateSpace& sys,
+                           const std::vector<lin::Mode>& modes, const std::string& path) {
+  if (c.model.empty()) throw CommandError("--deformations needs a MODEL (it maps xi onto bodies)");
+  Diagnostics diagnostics;
+  const std::shared_ptr<const Model> model =
+      Compile(io::ReadModelFile(c.model, &diagnostics), CompileOptions{}, &diagnostics);
+  if (!model) throw CommandError("cannot read the model:\n" + diagnostics.FormatAll());
+  std::ofstream f(path);
+  if (!f) throw CommandError("cannot write '" + path + "'");
+  static const char* kComponents[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  f << "mode,body,node,x_m,y_m,z_m,component,re,im\n";
+  for (size_t k = 0; k < modes.size(); ++k) {
+    for (const lin::BodyModeDeformation& d : lin::CalcModeDeformations(*model, modes[k], sys.state_names)) {
+      for (int j = 0; j < d.xi.size(); ++j)
+        f << (k + 1) << "," << d.body_name << ",,,,,xi" << (j + 1) << "," << Num(d.xi(j).real())
+          << "," << Num(d.xi(j).imag()) << "\n";
+      for (int node = 0; node < d.node_displacements.rows(); ++node) {
+        const std::string where = std::to_string(k + 1) + "," + d.body_name + "," +
+                                  std::to_string(node) + "," + Num(d.node_positions_B(node, 0)) +
+                                  "," + Num(d.node_positions_B(node, 1)) + "," +
+                                  Num(d.node_positions_B(node, 2)) + ",";
+        for (int q = 0; q < 6; ++q)
+          f << where << kComponents[q] << "," << Num(d.node_displacements(node, q).real()) << ","
+            << Num(d.node_displacements(node, q).imag()) << "\n";
+      }
+    }
+  }
+}
+
 void RegisterEig(CLI::App& app, int* exit_code) {
   auto c = std::make_shared<Common>();
   auto vectors_file = std::make_shared<std::string>();
+  auto deformations_file = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("eig", "Eigenvalues: CSV re,im,wn_rad_s,freq_Hz,zeta");
   AddSourceOptions(cmd, c.get());
   cmd->add_option("--vectors", *vectors_file,
                   "also write mode shapes (CSV mode,state,re,im,magnitude,phase_deg)");
-  cmd->callback([c, vectors_file, exit_code]() {
+  cmd->add_option("--deformations", *deformations_file,
+                  "MODEL: also write the flexible bodies' mode shapes (CSV mode,body,node,x_m,y_m,"
+                  "z_m,component,re,im; FE nodes and modal amplitudes)");
+  cmd->callback([c, vectors_file, deformations_file, exit_code]() {
     Run("eig", exit_code, [&]() {
       const lin::StateSpace sys = LoadSystem(*c, nullptr);
-      const std::vector<lin::Mode> modes = lin::CalcModes(sys, !vectors_file->empty());
+      const bool with_vectors = !vectors_file->empty() || !deformations_file->empty();
+      const std::vector<lin::Mode> modes = lin::CalcModes(sys, with_vectors);
+      if (!deformations_file->empty()) WriteModeDeformations(*c, sys, modes, *deformations_file);
       std::string text = "re,im,wn_rad_s,freq_Hz,zeta\n";
       for (const lin::Mode& m : modes) {
         text += Num(m.eigenvalue.real()) + "," + Num(m.eigenvalue.imag()) + "," + Num(m.wn_rad_s) + "," +
@@ -310,9 +412,9 @@ void RegisterTf(CLI::App& app, int* exit_code) {
   cmd->add_flag("--transmission-zeros", *mimo, "multivariable transmission zeros of all inputs/outputs");
   cmd->callback([c, mimo, exit_code]() {
     Run("tf", exit_code, [&]() {
-      const lin::StateSpace sys = LoadSystem(*c, nullptr);
       std::ostringstream s;
       if (*mimo) {
+        const lin::StateSpace sys = LoadSystem(*c, nullptr);
         const lin::TransmissionZeros tz = lin::CalcTransmissionZeros(sys);
         Eigen::VectorXcd poles = lin::CalcEigenvalues(sys.A);
         lin::SortComplex(&poles);
@@ -327,7 +429,7 @@ void RegisterTf(CLI::App& app, int* exit_code) {
       }
       std::vector<std::string> warnings;
       std::string type_name;
-      const lin::StateSpace siso = SelectSiso(*c, sys, &warnings, &type_name);
+      const lin::StateSpace siso = LoadSiso(*c, &warnings, &type_name);
       const lin::TransferFunction tf = lin::CalcTransferFunction(siso);
       s << "{\n  \"type\": " << JsonString(type_name) << ",\n  \"input\": " << JsonString(tf.input_name)
         << ",\n  \"output\": " << JsonString(tf.output_name)
@@ -361,8 +463,7 @@ void RegisterFreqresp(CLI::App& app, int* exit_code) {
   cmd->add_option("--points", *points, "exactly this many log-spaced points from --wmin to --wmax");
   cmd->callback([c, w_file, wmin, wmax, points, exit_code]() {
     Run("freqresp", exit_code, [&]() {
-      const lin::StateSpace sys = LoadSystem(*c, nullptr);
-      const lin::StateSpace siso = SelectSiso(*c, sys, nullptr, nullptr);
+      const lin::StateSpace siso = LoadSiso(*c, nullptr, nullptr);
       lin::FrequencyResponse fr;
       if (!w_file->empty()) {
         if (*points > 0 || *wmin > 0.0 || *wmax > 0.0) throw CommandError("--w excludes --wmin/--wmax/--points");
@@ -399,10 +500,9 @@ void RegisterMargins(CLI::App& app, int* exit_code) {
   AddChannelOptions(cmd, c.get());
   cmd->callback([c, exit_code]() {
     Run("margins", exit_code, [&]() {
-      const lin::StateSpace sys = LoadSystem(*c, nullptr);
       std::vector<std::string> warnings;
       std::string type_name;
-      const lin::StateSpace loop = SelectSiso(*c, sys, &warnings, &type_name);
+      const lin::StateSpace loop = LoadSiso(*c, &warnings, &type_name);
       const lin::Margins m = lin::CalcMargins(loop);
       std::ostringstream s;
       s << "{\n  \"type\": " << JsonString(type_name) << ",\n  \"input\": " << JsonString(loop.input_names[0])
@@ -454,8 +554,7 @@ void RegisterRlocus(CLI::App& app, int* exit_code) {
   cmd->add_option("--point", *point, "print the gain and damping at s = RE IM (JSON) instead")->expected(2);
   cmd->callback([c, k_file, negative, k_max, info_file, point, exit_code]() {
     Run("rlocus", exit_code, [&]() {
-      const lin::StateSpace sys = LoadSystem(*c, nullptr);
-      const lin::StateSpace loop = SelectSiso(*c, sys, nullptr, nullptr);
+      const lin::StateSpace loop = LoadSiso(*c, nullptr, nullptr);
       if (point->size() == 2) {
         const lin::LocusPoint p = lin::CalcGainAtPoint(loop, {(*point)[0], (*point)[1]});
         std::ostringstream s;

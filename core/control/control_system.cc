@@ -1158,7 +1158,9 @@ void Compiler::Run(const std::vector<ControllerSpec>& controllers) {
         const std::string guess = ClosestMatch(out.command, names);
         Error(out.loc, field, "unknown command " + Quote(out.command),
               guess.empty() ? "commands are wheel torques ('wheel.<name>.torque'), load components "
-                              "('load.<name>.force_x') and the like"
+                              "('load.<name>.force_x'), commanded coordinates "
+                              "('hinge.<name>.theta3.rate') and thermal deformations "
+                              "('thermal.<body>.xi1')"
                             : "did you mean '" + guess + "'?");
         continue;
       }

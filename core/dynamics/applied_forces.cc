@@ -40,7 +40,7 @@ void AddAppliedForces(const Model& model, double t, Workspace* ws) {
   }
   AddEnvironmentForces(model, t, ws);
   AddSurfaceForces(model, t, ws);
-  AddThermalForces(model, ws);
+  AddThermalForces(model, t, ws);
 }
 
 void AddPointForceAndTorque(const HingePoint& point, const Eigen::Vector3d& rho_B,

@@ -9,13 +9,21 @@ void CalcControlSignals(const Model& model, double t, const Eigen::VectorXd& y, 
   Eigen::VectorXd sensors;
   CalcSensorOutputs(model, t, *ws, &sensors);
   Eigen::VectorXd& s = ws->control_signals;
-  s.resize(sensors.size() + 2 * model.num_wheels());
+  const int num_commanded = static_cast<int>(model.commanded_coordinates().size());
+  s.resize(sensors.size() + 2 * model.num_wheels() + 2 * num_commanded);
   s.head(sensors.size()) = sensors;
   const int offset = model.aux_state_offset();
+  Eigen::Index i_s = sensors.size();
   for (int i = 0; i < model.num_wheels(); ++i) {
     const MomentumWheel& w = model.wheels()[i];
-    s(sensors.size() + 2 * i) = y(offset + w.aux_index);
-    s(sensors.size() + 2 * i + 1) = w.constant_speed ? w.speed0 : y(offset + w.aux_index + 1);
+    s(i_s++) = y(offset + w.aux_index);
+    s(i_s++) = w.constant_speed ? w.speed0 : y(offset + w.aux_index + 1);
+  }
+  // Commanded coordinates: their target value and rate (states, not commands: no algebraic loop).
+  for (const CommandedCoordinateRef& ref : model.commanded_coordinates()) {
+    const CompiledCoordinate& cc = model.hinge(ref.hinge).coords[ref.coord];
+    s(i_s++) = y(offset + cc.aux_index);
+    s(i_s++) = y(offset + cc.aux_index + 1);
   }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The control system in the loop (CR-144020 eq. II-4): controllers read the sensor signals of
-// the current positions and velocities and drive wheel torques and load components; their
+// the current positions and velocities (and the wheel and commanded-coordinate states) and drive
+// wheel torques, load components and commanded hinge coordinates; their
 // continuous states are part of y (after the wheel states), their discrete states are held in
 // the Workspace and updated by the simulator at sample hits (core/integration/simulator.cc).
 

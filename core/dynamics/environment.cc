@@ -37,23 +37,6 @@ CentralField CalcCentralField(double mu, const Eigen::Vector3d& r_o, const Eigen
 
 }  // namespace
 
-OrbitState CalcCircularOrbit(const Environment& env, double t) {
-  using kinematics::ElementaryRotation;
-  const double u = env.arg_latitude0 + env.mean_motion * t;
-  const Eigen::Matrix3d R_NO =
-      ElementaryRotation<double>(2, env.raan) * ElementaryRotation<double>(0, env.inclination);
-  OrbitState o;
-  o.r_N = env.orbit_radius * (R_NO * Eigen::Vector3d(std::cos(u), std::sin(u), 0.0));
-  o.v_N = env.orbit_radius * env.mean_motion *
-          (R_NO * Eigen::Vector3d(-std::sin(u), std::cos(u), 0.0));
-  const Eigen::Vector3d x = o.v_N.normalized();
-  const Eigen::Vector3d z = -o.r_N.normalized();
-  o.R_NL.col(0) = x;
-  o.R_NL.col(1) = z.cross(x);
-  o.R_NL.col(2) = z;
-  return o;
-}
-
 void AddUniformGravityForce(const Eigen::Vector3d& g_N, BodyWork* bw) {
   // Virtual power of dm g over the body: g . (v + w x rho + phi xi_dot) dm, i.e. the v columns
   // of [m] (II-86) times g_B: [Skew(s) g_B ; m g_B ; a^T g_B] = [s x g_B ; m g_B ; a^T g_B].
@@ -92,7 +75,7 @@ void AddEnvironmentForces(const Model& model, double t, Workspace* ws) {
     for (BodyWork& bw : ws->bodies) AddUniformGravityForce(env.g_N, &bw);
   }
   if (env.central_body) {
-    const OrbitState orbit = CalcCircularOrbit(env, t);
+    const OrbitState orbit = CalcReferenceOrbit(env, t);
     for (int j = 0; j < model.num_bodies(); ++j)
       AddCentralBodyForce(model.body(j), env, orbit, &ws->bodies[j]);
   }
@@ -109,7 +92,7 @@ double CalcEnvironmentPotential(const Model& model, double t, const Workspace& w
     }
   }
   if (env.central_body) {
-    const OrbitState orbit = CalcCircularOrbit(env, t);
+    const OrbitState orbit = CalcReferenceOrbit(env, t);
     for (int j = 0; j < model.num_bodies(); ++j) {
       const BodyWork& bw = ws.bodies[j];
       const CentralField f = CalcCentralField(env.mu, orbit.r_N, bw.p_NB_N);

@@ -2,10 +2,10 @@
 // Environment forces (CR-144020 section II.E.2 and beyond): uniform gravity and central-body
 // gravity with the gravity-gradient force, torque and modal forces (eqs. II-113 to II-127).
 //
-// Prescribed circular orbit (docs/theory.md "Environment"): the frame N is non-rotating and its
-// origin No moves on the circular reference orbit r_o(t) of Environment. A body whose reference
-// point is at p_NB_N is at R = r_o(t) + p_NB_N from the centre of the central body. N is in free
-// fall, so the field per unit mass acting in N is the gravity at the particle minus the gravity
+// Prescribed reference orbit (docs/theory.md "Environment"): the frame N is non-rotating and its
+// origin No moves on the Keplerian reference orbit r_o(t) (reference_orbit.h). A body whose
+// reference point is at p_NB_N is at R = r_o(t) + p_NB_N from the centre of the central body.
+// N is in free fall, so the field per unit mass acting in N is the gravity at the particle minus the gravity
 // at No (the inertial force of No's orbital acceleration):
 //   f(x) = -grad Phi(x),  Phi(x) = U(r_o + x) - U(r_o) - grad U(r_o) . x,  U(r) = -mu / |r|.
 // Each body's share is expanded to second order in rho / |R| about its reference point (II-114):
@@ -14,22 +14,11 @@
 
 #include <Eigen/Core>
 
+#include "core/dynamics/reference_orbit.h"
 #include "core/dynamics/workspace.h"
 #include "core/model/model.h"
 
 namespace flexdyn::dynamics {
-
-/// The circular reference orbit of the system origin at time t (s).
-struct OrbitState {
-  Eigen::Vector3d r_N = Eigen::Vector3d::Zero();  ///< No from the central body's centre, in N, m
-  Eigen::Vector3d v_N = Eigen::Vector3d::Zero();  ///< velocity of No, in N, m/s
-  /// LVLH triad L in N: x along the orbital velocity, z to nadir (-r), y = z x x (the negative
-  /// orbit normal). Columns are the L axes in N (v_N = R_NL v_L).
-  Eigen::Matrix3d R_NL = Eigen::Matrix3d::Identity();
-};
-
-/// Requires env.central_body.
-OrbitState CalcCircularOrbit(const Environment& env, double t);
 
 /// Uniform gravity g (m/s^2, in N) on one body: generalized force on U = [w, v, xi_dot]
 ///   {G_g} = [m](xi).col(v) g_B = [s x g_B ; m g_B ; a^T g_B],   g_B = R_NB^T g_N,

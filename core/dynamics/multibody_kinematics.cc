@@ -12,15 +12,23 @@ using kinematics::Skew;
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
-// Target value of a constrained coordinate and its first two rates.
-void ConstrainedTarget(const CompiledCoordinate& c, double t, double* value, double* rate,
-                       double* accel) {
-  if (c.mode == CoordinateMode::kPrescribed) {
-    c.prescribed.Eval(t, value, rate, accel);
-  } else {
-    *value = c.initial;
-    *rate = 0.0;
-    *accel = 0.0;
+// Target value of constrained coordinate i and its first two rates. A commanded coordinate's
+// value and rate are states (SetCommandedTargets); its acceleration waits for the controllers
+// (CalcCommandedAccelerations), so *accel is left as it is.
+void ConstrainedTarget(const CompiledCoordinate& c, int i, double t, const HingeWork& hw,
+                       double* value, double* rate, double* accel) {
+  switch (c.mode) {
+    case CoordinateMode::kPrescribed:
+      c.prescribed.Eval(t, value, rate, accel);
+      break;
+    case CoordinateMode::kCommanded:
+      *value = hw.commanded_value(i);
+      *rate = hw.commanded_rate(i);
+      break;
+    default:
+      *value = c.initial;
+      *rate = 0.0;
+      *accel = 0.0;
   }
 }
 
@@ -93,8 +101,8 @@ void UpdatePositions(const Model& model, double t, const Eigen::VectorXd& q, Wor
     kinematics::CalcPointPose(hinge.p, xi_p, &hw.R_BP, &hw.rho_p, &hw.Jsigma_p);
     kinematics::CalcPointPose(hinge.q, xi_q, &hw.R_BQ, &hw.rho_q, &hw.Jsigma_q);
     for (int c = 0; c < 6; ++c) {
-      double value, rate, accel;
-      ConstrainedTarget(hinge.coords[c], t, &value, &rate, &accel);
+      double value, rate, accel = hw.alpha_ddot(c);
+      ConstrainedTarget(hinge.coords[c], c, t, hw, &value, &rate, &accel);
       hw.alpha_dot(c) = rate;
       hw.alpha_ddot(c) = accel;
       if (hinge.in_tree && hinge.coords[c].mode != CoordinateMode::kFree) hw.beta(c) = value;
@@ -158,7 +166,7 @@ void UpdatePositions(const Model& model, double t, const Eigen::VectorXd& q, Wor
     hw.closure.setZero();
     for (int c : hinge.constrained_coords) {
       double value, rate, accel;
-      ConstrainedTarget(hinge.coords[c], t, &value, &rate, &accel);
+      ConstrainedTarget(hinge.coords[c], c, t, hw, &value, &rate, &accel);
       hw.closure(c) = c < 3 ? WrapAngle(hw.beta(c) - value) : hw.beta(c) - value;
     }
   }
@@ -178,8 +186,9 @@ void UpdateVelocities(const Model& model, double t, const Eigen::VectorXd& u, bo
     HingeWork& hw = ws->hinges[k];
     for (int c = 0; c < 6; ++c) {
       const CompiledCoordinate& coord = hinge.coords[c];
-      hw.beta_dot(c) = (coord.mode == CoordinateMode::kPrescribed && !homogeneous)
-                           ? hw.alpha_dot(c) : 0.0;
+      const bool moving =
+          coord.mode == CoordinateMode::kPrescribed || coord.mode == CoordinateMode::kCommanded;
+      hw.beta_dot(c) = (moving && !homogeneous) ? hw.alpha_dot(c) : 0.0;
     }
     int slot = hinge.u_offset;
     if (hinge.quaternion) {

@@ -9,13 +9,15 @@
 
 namespace flexdyn::dynamics {
 
-/// Unpacks positions q at time t: hinge coordinates (locked, prescribed, free), modal
+/// Unpacks positions q at time t: hinge coordinates (locked, prescribed, commanded, free), modal
 /// coordinates, point frames, body poses (base to tip), and the coordinates and closure error of
 /// loop hinges. Loop-hinge Euler angles are taken on the branch nearest their previous value.
+/// Commanded coordinates take their targets from *ws (SetCommandedTargets,
+/// core/dynamics/commanded_coordinates.h), since q holds no auxiliary states.
 void UpdatePositions(const Model& model, double t, const Eigen::VectorXd& q, Workspace* ws);
 
-/// Body velocities U from all speeds u (tree recursion). When `homogeneous`, prescribed rates
-/// are taken as zero (used to form the loop-constraint matrix column by column).
+/// Body velocities U from all speeds u (tree recursion). When `homogeneous`, prescribed and
+/// commanded rates are taken as zero (used to form the loop-constraint matrix column by column).
 void UpdateVelocities(const Model& model, double t, const Eigen::VectorXd& u, bool homogeneous,
                       Workspace* ws);
 

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "core/dynamics/eclipse.h"
 #include "core/dynamics/environment.h"
 #include "core/kinematics/rotation.h"
 #include "core/kinematics/sensor_kinematics.h"
@@ -19,27 +20,31 @@ std::vector<std::string> SensorOutputColumns(const Model& model) {
   for (const Sensor& s : model.sensors()) {
     for (const char* c : kColumns) cols.push_back("sensor." + s.name + "." + c);
     if (orbit)
-      for (const char* c : {"lvlh_theta1", "lvlh_theta2", "lvlh_theta3"})
+      for (const char* c : {"lvlh_theta1", "lvlh_theta2", "lvlh_theta3", "lvlh_w_x", "lvlh_w_y",
+                            "lvlh_w_z"})
         cols.push_back("sensor." + s.name + "." + c);
     if (s.relative_to >= 0)
       for (const char* c : kRelative) cols.push_back("sensor." + s.name + "." + c);
   }
   if (orbit)
     for (const char* c : {"orbit.r_x", "orbit.r_y", "orbit.r_z"}) cols.push_back(c);
+  if (orbit && model.environment().shadow != Environment::Shadow::kNone)
+    cols.push_back("orbit.sunlit");
   return cols;
 }
 
 void CalcSensorOutputs(const Model& model, double t, const Workspace& ws, Eigen::VectorXd* out) {
   const bool has_orbit = model.environment().central_body;
+  const bool has_shadow = has_orbit && model.environment().shadow != Environment::Shadow::kNone;
   OrbitState orbit;
-  if (has_orbit) orbit = CalcCircularOrbit(model.environment(), t);
+  if (has_orbit) orbit = CalcReferenceOrbit(model.environment(), t);
   std::vector<kinematics::SensorState> states(model.num_sensors());
-  int size = has_orbit ? 3 : 0;
+  int size = (has_orbit ? 3 : 0) + (has_shadow ? 1 : 0);
   for (int i = 0; i < model.num_sensors(); ++i) {
     const Sensor& s = model.sensor(i);
     const BodyWork& bw = ws.bodies[s.point.body];
     kinematics::CalcSensorState(s.point, bw.R_NB, bw.p_NB_N, bw.xi, bw.U, &states[i]);
-    size += 13 + (has_orbit ? 3 : 0) + (s.relative_to >= 0 ? 8 : 0);
+    size += 13 + (has_orbit ? 6 : 0) + (s.relative_to >= 0 ? 8 : 0);
   }
   out->resize(size);
   int c = 0;
@@ -56,7 +61,8 @@ void CalcSensorOutputs(const Model& model, double t, const Workspace& ws, Eigen:
     if (has_orbit) {
       const Eigen::Matrix3d R_LS = orbit.R_NL.transpose() * st.R_NS;
       out->segment<3>(c) = kinematics::CalcEulerAngles(kinematics::EulerSequence::k123, R_LS);
-      c += 3;
+      out->segment<3>(c + 3) = st.w_NS_S - st.R_NS.transpose() * orbit.w_NL_N;  // w_LS_S
+      c += 6;
     }
     if (s.relative_to >= 0) {
       // Seen from the reference sensor R: line of sight to this point, range, relative attitude
@@ -74,6 +80,7 @@ void CalcSensorOutputs(const Model& model, double t, const Workspace& ws, Eigen:
     }
   }
   if (has_orbit) out->segment<3>(c) = orbit.r_N;
+  if (has_shadow) (*out)(c + 3) = CalcSunlitFraction(model.environment(), orbit.r_N);
 }
 
 }  // namespace flexdyn::dynamics

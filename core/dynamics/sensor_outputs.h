@@ -7,6 +7,7 @@
 //   sensor.<name>.w_x, w_y, w_z          angular velocity of S in N, along S, rad/s
 //   sensor.<name>.lvlh_theta1..3         (central body only) Euler angles, sequence 123, of S
 //                                        relative to the LVLH triad: R_LS = R_x R_y R_z, rad
+//   sensor.<name>.lvlh_w_x, _y, _z       (central body only) w_LS along S, rad/s
 //   sensor.<name>.los_x, los_y, los_z    (with relative_to = sensor R) unit line of sight from
 //                                        R's point to this point, along R's triad
 //   sensor.<name>.range                  distance from R's point, m

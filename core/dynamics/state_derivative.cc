@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/dynamics/applied_forces.h"
+#include "core/dynamics/commanded_coordinates.h"
 #include "core/dynamics/constraint_solver.h"
 #include "core/dynamics/control_coupling.h"
 #include "core/dynamics/generalized_inputs.h"
@@ -241,6 +242,7 @@ void AssembleStateDerivative(const Model& model, Workspace* ws, Eigen::VectorXd*
   const std::vector<int>& ind = model.independent_speeds();
   for (size_t i = 0; i < ind.size(); ++i) (*ydot)(nq + static_cast<int>(i)) = u_dot(ind[i]);
   if (model.num_wheels() > 0) CalcWheelRates(model, *ws, ydot);
+  if (!model.commanded_coordinates().empty()) CalcCommandedStateRates(model, *ws, ydot);
   if (model.control() != nullptr)
     ydot->segment(model.control_state_offset(), ws->control_state_dot.size()) = ws->control_state_dot;
 }
@@ -251,6 +253,7 @@ void CalcAllSpeeds(const Model& model, double t, const Eigen::VectorXd& y, Works
                    Eigen::VectorXd* u) {
   const int nq = model.num_positions();
   // y itself rather than y.head(nq), which would be copied: only its positions are read.
+  if (!model.commanded_coordinates().empty()) SetCommandedTargets(model, y, ws);
   UpdatePositions(model, t, y, ws);
   u->setZero(model.num_speeds());
   const std::vector<int>& ind = model.independent_speeds();
@@ -275,6 +278,7 @@ EvalStatus CalcStateDerivative(const Model& model, double t, const Eigen::Vector
     ws->control_commands = ws->command_inputs;
   }
   if (model.num_wheels() > 0) UpdateWheels(model, t, y, ws);
+  if (!model.commanded_coordinates().empty()) CalcCommandedAccelerations(model, ws);
   CalcLoopHingeRates(model, ws);
   if (!CalcHingeTerms(model, t, ws, &status)) return status;
   // Step 4: mass matrices and force vectors.

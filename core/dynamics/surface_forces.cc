@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/dynamics/applied_forces.h"
+#include "core/dynamics/eclipse.h"
 #include "core/dynamics/environment.h"
 #include "core/kinematics/hinge_kinematics.h"
 #include "core/kinematics/sensor_kinematics.h"
@@ -13,7 +14,7 @@ double CalcAtmosphereDensity(const Model& model, double t, const Eigen::Vector3d
   const Environment& env = model.environment();
   if (!env.atmosphere) return 0.0;
   if (!env.central_body || env.scale_height == 0.0) return env.density0;
-  const double altitude = (CalcCircularOrbit(env, t).r_N + p_N).norm() - env.body_radius;
+  const double altitude = (CalcReferenceOrbit(env, t).r_N + p_N).norm() - env.body_radius;
   return env.density0 * std::exp(-(altitude - env.reference_altitude) / env.scale_height);
 }
 
@@ -21,7 +22,7 @@ void AddSurfaceForces(const Model& model, double t, Workspace* ws) {
   const Environment& env = model.environment();
   if (model.surfaces().empty() || (!env.solar_pressure && !env.atmosphere)) return;
   const Eigen::Vector3d v_orbit_N =
-      env.central_body ? CalcCircularOrbit(env, t).v_N : Eigen::Vector3d::Zero();
+      env.central_body ? CalcReferenceOrbit(env, t).v_N : Eigen::Vector3d::Zero();
   kinematics::SensorState state;
   Eigen::Matrix3d R_BS;
   Eigen::Vector3d rho_B;
@@ -34,8 +35,10 @@ void AddSurfaceForces(const Model& model, double t, Workspace* ws) {
     Eigen::Vector3d F_N = Eigen::Vector3d::Zero();
     if (env.solar_pressure) {
       const double cos_theta = n_N.dot(env.sun_N);
-      if (cos_theta > 0.0)
-        F_N -= env.solar_pressure_N_m2 * s.area * cos_theta *
+      const double sunlit =
+          cos_theta > 0.0 ? CalcSunlitFractionAt(env, t, state.p_NS_N) : 0.0;
+      if (sunlit > 0.0)
+        F_N -= sunlit * env.solar_pressure_N_m2 * s.area * cos_theta *
                ((1.0 - s.specular) * env.sun_N +
                 2.0 * (s.specular * cos_theta + s.diffuse / 3.0) * n_N);
     }

@@ -10,8 +10,9 @@
 // reference orbit's) with cos(alpha) = n.v/|v| > 0:
 //   F_drag = -1/2 rho C_D A |v|^2 cos(alpha) v/|v|,
 // rho exponential in the altitude above the central body. Both act at the point, so they also
-// torque the body and load its modes through [b_s]^T (II-74). No shadowing between plates, no
-// eclipse.
+// torque the body and load its modes through [b_s]^T (II-74). In an eclipse by the central body
+// F_srp is scaled by the sunlit fraction of the solar disc (eclipse.h). No shadowing between
+// plates.
 
 #include "core/dynamics/workspace.h"
 #include "core/model/model.h"

@@ -45,6 +45,10 @@ Workspace::Workspace(const Model& model)
   for (int k = 0; k < model.num_hinges(); ++k) {
     const Hinge& hinge = model.hinge(k);
     for (int c = 0; c < 3; ++c) hinges[k].coords.theta(c) = hinge.coords[c].initial;
+    for (int c = 0; c < 6; ++c) {
+      hinges[k].commanded_value(c) = hinge.coords[c].initial;
+      hinges[k].commanded_rate(c) = hinge.coords[c].rate;
+    }
   }
   wheels.resize(model.num_wheels());
   if (model.control() != nullptr) control_discrete = model.control()->InitialDiscreteState();

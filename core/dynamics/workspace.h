@@ -63,8 +63,13 @@ struct HingeWork {
   kinematics::HingeCoefficients coeff;
   Eigen::Matrix<double, 6, 1> velocity_product = Eigen::Matrix<double, 6, 1>::Zero();  ///< b_dot U
   Eigen::Matrix<double, 6, 1> closure = Eigen::Matrix<double, 6, 1>::Zero();  ///< loop hinges
+  /// Target rate and acceleration of the constrained coordinates (II-5, II-6).
   Eigen::Matrix<double, 6, 1> alpha_dot = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 1> alpha_ddot = Eigen::Matrix<double, 6, 1>::Zero();
+  /// Commanded coordinates: target value and rate from the state (core/dynamics/
+  /// commanded_coordinates.h); the initial values until the first SetCommandedTargets.
+  Eigen::Matrix<double, 6, 1> commanded_value = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 1> commanded_rate = Eigen::Matrix<double, 6, 1>::Zero();
 };
 
 class ConstraintSolver;
@@ -94,7 +99,7 @@ class Workspace {
   Eigen::VectorXd input_forces;
   std::vector<WheelWork> wheels;
   /// Commands added to the model's own (Model::control_command_names(): wheel torques, load
-  /// components), or empty: the plant inputs of linear analysis.
+  /// components, commanded coordinates), or empty: the plant inputs of linear analysis.
   Eigen::VectorXd command_inputs;
   // Controllers (core/dynamics/control_coupling.h); empty without them and command inputs.
   Eigen::VectorXd control_signals;   ///< Model::control_signal_names() values

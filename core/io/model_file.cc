@@ -321,6 +321,7 @@ class ModelReader {
                        std::array<CoordinateSpec, 6>* coordinates);
   void ReadCoordinate(const Item& item, int i, CoordinateSpec* coordinate);
   void ReadSpring(const Item& item, int i, SpringSpec* spring);
+  void ReadCommanded(const MapFields& f, const Item& item, int i, CommandedSpec* commanded);
   void ReadPrescribed(const Item& item, int i, TimeFunctionSpec* function);
 
   const BodyInfo* FindBody(const std::string& name) const {
@@ -1286,21 +1287,39 @@ void ModelReader::ReadMisalignment(const Item& item, Eigen::Matrix3d* R_BP0) {
 
 void ModelReader::ReadCoordinate(const Item& item, int i, CoordinateSpec* coordinate) {
   coordinate->loc = item.loc;
-  const MapFields f(&r_, item, {"mode", "initial", "rate", "spring", "prescribed"},
+  const MapFields f(&r_, item,
+                    {"mode", "initial", "rate", "spring", "prescribed", "command",
+                     "servo_time_constant", "rate_limit", "acceleration_limit"},
                     std::string("coordinate ") + kHingeCoordinateNames[i]);
   if (!f.ok()) return;
   const Dimension dim = CoordinateDimension(i);
   const Item* mode = f.Find("mode");
   const Item* prescribed = f.Find("prescribed");
+  const Item* any_command_key = nullptr;  // the first key of a commanded coordinate, if any
+  std::string command_key;
+  for (const char* key : {"command", "servo_time_constant", "rate_limit", "acceleration_limit"}) {
+    if (any_command_key == nullptr && (any_command_key = f.Find(key)) != nullptr) command_key = key;
+  }
   if (mode != nullptr) {
     std::string m;
-    if (r_.Choice(*mode, {"free", "locked", "prescribed"}, &m)) {
-      coordinate->mode = m == "free"     ? CoordinateMode::kFree
-                         : m == "locked" ? CoordinateMode::kLocked
-                                         : CoordinateMode::kPrescribed;
+    if (r_.Choice(*mode, {"free", "locked", "prescribed", "commanded"}, &m)) {
+      coordinate->mode = m == "free"         ? CoordinateMode::kFree
+                         : m == "locked"     ? CoordinateMode::kLocked
+                         : m == "prescribed" ? CoordinateMode::kPrescribed
+                                             : CoordinateMode::kCommanded;
     }
   } else if (prescribed != nullptr) {
     coordinate->mode = CoordinateMode::kPrescribed;
+  } else if (any_command_key != nullptr) {
+    coordinate->mode = CoordinateMode::kCommanded;
+  }
+  if (coordinate->mode == CoordinateMode::kCommanded) {
+    ReadCommanded(f, item, i, &coordinate->commanded);
+  } else if (any_command_key != nullptr) {
+    r_.Error(*any_command_key,
+             "'" + command_key + "' belongs to a commanded coordinate but mode is not commanded",
+             "set 'mode: commanded' or remove command, servo_time_constant, rate_limit and "
+             "acceleration_limit");
   }
   const Item* initial = f.Find("initial");
   const Item* rate = f.Find("rate");
@@ -1333,6 +1352,48 @@ void ModelReader::ReadCoordinate(const Item& item, int i, CoordinateSpec* coordi
       r_.Warning(*spring, "the spring acts only on a free coordinate and is ignored here",
                  "set 'mode: free' to use it");
     }
+  }
+}
+
+void ModelReader::ReadCommanded(const MapFields& f, const Item& item, int i,
+                                CommandedSpec* commanded) {
+  commanded->loc = item.loc;
+  const Dimension dim = CoordinateDimension(i);
+  if (const Item* command = f.Find("command")) {
+    std::string kind;
+    if (r_.Choice(*command, {"rate", "acceleration"}, &kind))
+      commanded->kind = kind == "rate" ? CommandedSpec::Kind::kRate
+                                       : CommandedSpec::Kind::kAcceleration;
+  }
+  const bool rate_servo = commanded->kind == CommandedSpec::Kind::kRate;
+  const Item* tau = f.Find("servo_time_constant");
+  if (tau != nullptr && r_.Quantity(*tau, kTime, &commanded->servo_time_constant) &&
+      !(commanded->servo_time_constant > 0.0)) {
+    r_.Error(*tau, "servo_time_constant must be positive",
+             "the rate follows the command as (command - rate) / servo_time_constant, e.g. 0.05 s");
+  }
+  const Item* rate_limit = f.Find("rate_limit");
+  const Item* accel_limit = f.Find("acceleration_limit");
+  if (rate_limit != nullptr && r_.Quantity(*rate_limit, dim / kTime, &commanded->rate_limit) &&
+      !(commanded->rate_limit > 0.0)) {
+    r_.Error(*rate_limit, "rate_limit must be positive", "leave it out for no limit");
+  }
+  if (accel_limit != nullptr &&
+      r_.Quantity(*accel_limit, dim / kTime.Pow(2), &commanded->acceleration_limit) &&
+      !(commanded->acceleration_limit > 0.0)) {
+    r_.Error(*accel_limit, "acceleration_limit must be positive", "leave it out for no limit");
+  }
+  if (tau == nullptr && rate_servo) {
+    r_.Error(item, "a rate-commanded coordinate needs servo_time_constant",
+             "add e.g. 'servo_time_constant: 0.05 s': the rate follows the command "
+             "hinge.<hinge>.<coordinate>.rate as a first-order lag; or 'command: acceleration'");
+  } else if (tau == nullptr && rate_limit != nullptr) {
+    r_.Error(*rate_limit, "rate_limit with 'command: acceleration' needs servo_time_constant",
+             "add e.g. 'servo_time_constant: 0.05 s': the time constant with which the rate "
+             "approaches its limit");
+  } else if (tau != nullptr && !rate_servo && rate_limit == nullptr) {
+    r_.Warning(*tau, "servo_time_constant is used only with a rate_limit when 'command: "
+               "acceleration'", "remove it, or add a rate_limit");
   }
 }
 
@@ -1701,6 +1762,18 @@ void EmitCoordinate(YAML::Emitter& out, const CoordinateSpec& c) {
       out << YAML::Key << "prescribed" << YAML::Value;
       EmitPrescribed(out, c.prescribed);
       break;
+    case CoordinateMode::kCommanded: {
+      const CommandedSpec& cm = c.commanded;
+      out << YAML::Key << "mode" << YAML::Value << "commanded";
+      if (c.initial != 0.0) EmitNumber(out, "initial", c.initial);
+      if (c.rate != 0.0) EmitNumber(out, "rate", c.rate);
+      if (cm.kind == CommandedSpec::Kind::kAcceleration)
+        out << YAML::Key << "command" << YAML::Value << "acceleration";
+      if (cm.servo_time_constant != 0.0) EmitNumber(out, "servo_time_constant", cm.servo_time_constant);
+      if (cm.rate_limit != 0.0) EmitNumber(out, "rate_limit", cm.rate_limit);
+      if (cm.acceleration_limit != 0.0) EmitNumber(out, "acceleration_limit", cm.acceleration_limit);
+      break;
+    }
   }
   if (c.spring.present) {
     const SpringSpec& s = c.spring;

@@ -103,6 +103,7 @@ class EnvironmentReader : public SectionReader {
     ReadTimeFunction(item, &dimension, "load component", function);
   }
   void ReadCentralBody(const Item& item, CentralBodySpec* cb);
+  void ReadOrbit(const Item& item, OrbitSpec* orbit);
   void ReadWheel(const Item& item, WheelSpec* wheel);
 
   ModelSpec* spec_;
@@ -403,10 +404,21 @@ void EnvironmentReader::ReadEnvironment(const Item& item) {
     SolarPressureSpec solar;
     solar.loc = sp->loc;
     Fields fs;
-    if (MapEntries(*sp, {"sun_direction", "pressure"}, "solar_pressure", &fs)) {
+    if (MapEntries(*sp, {"sun_direction", "pressure", "shadow", "sun_distance"}, "solar_pressure",
+                   &fs)) {
       if (const Item* d = Find(fs, "sun_direction")) Vector3(*d, kDimensionless, &solar.sun_direction_N);
       else Error(*sp, "solar_pressure has no sun_direction", "add 'sun_direction: [1, 0, 0]' (toward the sun, in N)");
       if (const Item* p = Find(fs, "pressure")) Quantity(*p, kForce / kLength.Pow(2), &solar.pressure);
+      if (const Item* v = Find(fs, "shadow")) {
+        std::string shadow;
+        if (Choice(*v, {"none", "cylindrical", "conical"}, &shadow))
+          solar.shadow = shadow == "none"          ? SolarPressureSpec::Shadow::kNone
+                         : shadow == "cylindrical" ? SolarPressureSpec::Shadow::kCylindrical
+                                                   : SolarPressureSpec::Shadow::kConical;
+      }
+      if (const Item* v = Find(fs, "sun_distance"))
+        if (Quantity(*v, kLength, &solar.sun_distance) && !(solar.sun_distance > 0.0))
+          Error(*v, "sun_distance must be positive", "1 AU = 1.495978707e11 m");
     }
     env.solar_pressure = solar;
   }
@@ -416,11 +428,13 @@ void EnvironmentReader::ReadEnvironment(const Item& item) {
     Fields fa;
     if (MapEntries(*at, {"density", "reference_altitude", "scale_height", "body_radius"},
                    "atmosphere", &fa)) {
+      if (const Item* v = Find(fa, "body_radius"))
+        Error(*v, "atmosphere.body_radius has moved to central_body.radius",
+              "write 'central_body: {radius: 6378.137 km, ...}' (default: Earth)");
       if (const Item* v = Find(fa, "density")) Quantity(*v, kMass / kLength.Pow(3), &atmosphere.density0);
       else Error(*at, "atmosphere has no density", "add 'density: 1e-12 kg/m^3' (at reference_altitude)");
       if (const Item* v = Find(fa, "reference_altitude")) Quantity(*v, kLength, &atmosphere.reference_altitude);
       if (const Item* v = Find(fa, "scale_height")) Quantity(*v, kLength, &atmosphere.scale_height);
-      if (const Item* v = Find(fa, "body_radius")) Quantity(*v, kLength, &atmosphere.body_radius);
     }
     env.atmosphere = atmosphere;
   }
@@ -442,35 +456,62 @@ void EnvironmentReader::ReadCentralBody(const Item& item, CentralBodySpec* cb) {
   cb->loc = item.loc;
   cb->orbit.loc = item.loc;
   Fields f;
-  if (!MapEntries(item, {"mu", "orbit"}, "central_body", &f)) return;
+  if (!MapEntries(item, {"mu", "radius", "orbit"}, "central_body", &f)) return;
   if (const Item* mu = Find(f, "mu"))
     if (Quantity(*mu, kGravitationalParameter, &cb->mu) && !(cb->mu > 0.0))
       Error(*mu, "mu must be positive", "Earth: 3.986004418e14 m^3/s^2");
+  if (const Item* r = Find(f, "radius"))
+    if (Quantity(*r, kLength, &cb->radius) && !(cb->radius > 0.0))
+      Error(*r, "radius must be positive", "Earth's equatorial radius: 6378.137 km");
   const Item* orbit = Find(f, "orbit");
   if (orbit == nullptr) {
     Error(item, "central_body has no orbit",
           "add 'orbit: {type: circular, radius: 7000 km, inclination: 0}'");
     return;
   }
-  cb->orbit.loc = orbit->loc;
-  Fields fo;
-  if (!MapEntries(*orbit, {"type", "radius", "inclination", "raan", "arg_latitude"}, "orbit", &fo))
+  ReadOrbit(*orbit, &cb->orbit);
+}
+
+void EnvironmentReader::ReadOrbit(const Item& item, OrbitSpec* orbit) {
+  orbit->loc = item.loc;
+  Fields f;
+  if (!MapEntries(item, {"type", "radius", "semi_major_axis", "eccentricity", "inclination", "raan",
+                         "arg_periapsis", "arg_latitude", "true_anomaly"},
+                  "orbit", &f))
     return;
-  if (const Item* type = Find(fo, "type")) {
-    std::string kind;
-    Choice(*type, {"circular"}, &kind);
+  std::string kind = "circular";
+  if (const Item* type = Find(f, "type")) {
+    if (!Choice(*type, {"circular", "keplerian"}, &kind)) kind = "circular";  // read on
   } else {
-    Error(*orbit, "orbit has no type", "add 'type: circular'");
+    Error(item, "orbit has no type", "add 'type: circular' or 'type: keplerian'");
   }
-  if (const Item* r = Find(fo, "radius")) {
-    if (Quantity(*r, kLength, &cb->orbit.radius) && !(cb->orbit.radius > 0.0))
-      Error(*r, "radius must be positive", "the distance of the orbit from the centre, e.g. 7000 km");
+  const bool circular = kind == "circular";
+  orbit->type = circular ? OrbitSpec::Type::kCircular : OrbitSpec::Type::kKeplerian;
+  // Keys that belong to the other orbit type.
+  for (const char* key : circular ? std::vector<const char*>{"semi_major_axis", "eccentricity",
+                                                             "arg_periapsis", "true_anomaly"}
+                                  : std::vector<const char*>{"radius", "arg_latitude"})
+    if (const Item* wrong = Find(f, key))
+      Error(*wrong, std::string(key) + " does not belong to a " + kind + " orbit",
+            circular ? "use 'type: keplerian' for an ellipse, or give radius and arg_latitude"
+                     : "give semi_major_axis and true_anomaly (a circle is eccentricity: 0)");
+  const char* size_key = circular ? "radius" : "semi_major_axis";
+  double* size = circular ? &orbit->radius : &orbit->semi_major_axis;
+  if (const Item* r = Find(f, size_key)) {
+    if (Quantity(*r, kLength, size) && !(*size > 0.0))
+      Error(*r, std::string(size_key) + " must be positive", "e.g. 7000 km");
   } else {
-    Error(*orbit, "orbit has no radius", "add 'radius: 7000 km'");
+    Error(item, std::string("orbit has no ") + size_key, std::string("add '") + size_key + ": 7000 km'");
   }
-  if (const Item* v = Find(fo, "inclination")) Quantity(*v, kAngle, &cb->orbit.inclination);
-  if (const Item* v = Find(fo, "raan")) Quantity(*v, kAngle, &cb->orbit.raan);
-  if (const Item* v = Find(fo, "arg_latitude")) Quantity(*v, kAngle, &cb->orbit.arg_latitude0);
+  if (const Item* v = Find(f, "eccentricity"))
+    if (Quantity(*v, kDimensionless, &orbit->eccentricity) &&
+        !(orbit->eccentricity >= 0.0 && orbit->eccentricity < 1.0))
+      Error(*v, "eccentricity must be in [0, 1)", "only closed (elliptic) orbits are supported");
+  if (const Item* v = Find(f, "inclination")) Quantity(*v, kAngle, &orbit->inclination);
+  if (const Item* v = Find(f, "raan")) Quantity(*v, kAngle, &orbit->raan);
+  if (const Item* v = Find(f, "arg_periapsis")) Quantity(*v, kAngle, &orbit->arg_periapsis);
+  if (const Item* v = Find(f, "arg_latitude")) Quantity(*v, kAngle, &orbit->arg_latitude0);
+  if (const Item* v = Find(f, "true_anomaly")) Quantity(*v, kAngle, &orbit->true_anomaly0);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -636,32 +677,46 @@ void EnvironmentReader::ReadThermal(const Item& item) {
     ThermalSpec thermal;
     thermal.loc = t.loc;
     Fields f;
-    if (MapEntries(t, {"body", "sensor", "normal", "xi_sun"}, "a thermal model", &f)) {
+    if (MapEntries(t, {"body", "model", "sensor", "normal", "xi_sun"}, "a thermal model", &f)) {
+      if (const Item* v = Find(f, "model")) {
+        std::string law;
+        if (Choice(*v, {"sun_angle", "command"}, &law))
+          thermal.law = law == "command" ? ThermalSpec::Law::kCommand : ThermalSpec::Law::kSunAngle;
+      }
+      const bool sun_angle = thermal.law == ThermalSpec::Law::kSunAngle;
       if (const Item* v = Find(f, "body")) {
         if (ExpectScalar(*v, "a body name")) thermal.body = v->node.Scalar();
       } else {
         Error(t, "thermal model has no body", "add 'body: <flexible body>'");
       }
-      if (const Item* v = Find(f, "sensor")) {
-        if (ExpectScalar(*v, "a sensor name")) thermal.sensor = v->node.Scalar();
+      if (!sun_angle) {
+        for (const char* key : {"sensor", "normal", "xi_sun"})
+          if (const Item* v = Find(f, key))
+            Error(*v, std::string(key) + " belongs to 'model: sun_angle'",
+                  "with 'model: command' a controller writes thermal." + thermal.body +
+                      ".xi1 .. xiN; remove '" + key + "'");
       } else {
-        Error(t, "thermal model has no sensor", "add 'sensor: <sensor>' (its triad faces the sun)");
-      }
-      if (const Item* v = Find(f, "normal")) {
-        std::string axis;
-        if (Choice(*v, {"l", "m", "n"}, &axis)) thermal.normal_axis = axis == "l" ? 0 : axis == "m" ? 1 : 2;
-      }
-      if (const Item* v = Find(f, "xi_sun")) {
-        if (v->IsNull() || !v->node.IsSequence()) {
-          Error(*v, "expected a list of modal amplitudes, got " + DescribeNode(v->node));
+        if (const Item* v = Find(f, "sensor")) {
+          if (ExpectScalar(*v, "a sensor name")) thermal.sensor = v->node.Scalar();
         } else {
-          thermal.xi_sun.resize(static_cast<Eigen::Index>(v->node.size()));
-          for (size_t k = 0; k < v->node.size(); ++k)
-            Quantity(Child(v->node[k], v->field + "[" + std::to_string(k) + "]"), kDimensionless,
-                     &thermal.xi_sun(static_cast<Eigen::Index>(k)));
+          Error(t, "thermal model has no sensor", "add 'sensor: <sensor>' (its triad faces the sun)");
         }
-      } else {
-        Error(t, "thermal model has no xi_sun", "add 'xi_sun: [xi1, xi2, ...]'");
+        if (const Item* v = Find(f, "normal")) {
+          std::string axis;
+          if (Choice(*v, {"l", "m", "n"}, &axis)) thermal.normal_axis = axis == "l" ? 0 : axis == "m" ? 1 : 2;
+        }
+        if (const Item* v = Find(f, "xi_sun")) {
+          if (v->IsNull() || !v->node.IsSequence()) {
+            Error(*v, "expected a list of modal amplitudes, got " + DescribeNode(v->node));
+          } else {
+            thermal.xi_sun.resize(static_cast<Eigen::Index>(v->node.size()));
+            for (size_t k = 0; k < v->node.size(); ++k)
+              Quantity(Child(v->node[k], v->field + "[" + std::to_string(k) + "]"), kDimensionless,
+                       &thermal.xi_sun(static_cast<Eigen::Index>(k)));
+          }
+        } else {
+          Error(t, "thermal model has no xi_sun", "add 'xi_sun: [xi1, xi2, ...]'");
+        }
       }
     }
     spec_->thermal.push_back(thermal);
@@ -814,6 +869,10 @@ void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
     for (const ThermalSpec& th : spec.thermal) {
       out << YAML::Flow << YAML::BeginMap;
       out << YAML::Key << "body" << YAML::Value << th.body;
+      if (th.law == ThermalSpec::Law::kCommand) {
+        out << YAML::Key << "model" << YAML::Value << "command" << YAML::EndMap;
+        continue;
+      }
       out << YAML::Key << "sensor" << YAML::Value << th.sensor;
       out << YAML::Key << "normal" << YAML::Value << (th.normal_axis == 0 ? "l" : th.normal_axis == 1 ? "m" : "n");
       out << YAML::Key << "xi_sun" << YAML::Value;
@@ -833,12 +892,25 @@ void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
       const CentralBodySpec& cb = *env.central_body;
       out << YAML::Key << "central_body" << YAML::Value << YAML::BeginMap;
       EmitNumber(out, "mu", cb.mu);
+      EmitNumber(out, "radius", cb.radius);
+      const OrbitSpec& o = cb.orbit;
+      const bool circular = o.type == OrbitSpec::Type::kCircular;
       out << YAML::Key << "orbit" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      out << YAML::Key << "type" << YAML::Value << "circular";
-      EmitNumber(out, "radius", cb.orbit.radius);
-      EmitNumber(out, "inclination", cb.orbit.inclination);
-      EmitNumber(out, "raan", cb.orbit.raan);
-      EmitNumber(out, "arg_latitude", cb.orbit.arg_latitude0);
+      out << YAML::Key << "type" << YAML::Value << (circular ? "circular" : "keplerian");
+      if (circular) {
+        EmitNumber(out, "radius", o.radius);
+      } else {
+        EmitNumber(out, "semi_major_axis", o.semi_major_axis);
+        EmitNumber(out, "eccentricity", o.eccentricity);
+      }
+      EmitNumber(out, "inclination", o.inclination);
+      EmitNumber(out, "raan", o.raan);
+      if (circular) {
+        EmitNumber(out, "arg_latitude", o.arg_latitude0);
+      } else {
+        EmitNumber(out, "arg_periapsis", o.arg_periapsis);
+        EmitNumber(out, "true_anomaly", o.true_anomaly0);
+      }
       out << YAML::EndMap;
       out << YAML::EndMap;
     }
@@ -847,6 +919,12 @@ void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
       out << YAML::Key << "sun_direction" << YAML::Value;
       EmitVector(out, env.solar_pressure->sun_direction_N);
       EmitNumber(out, "pressure", env.solar_pressure->pressure);
+      using Shadow = SolarPressureSpec::Shadow;
+      const Shadow shadow = env.solar_pressure->shadow;
+      if (shadow != Shadow::kDefault)
+        out << YAML::Key << "shadow" << YAML::Value
+            << (shadow == Shadow::kNone ? "none" : shadow == Shadow::kCylindrical ? "cylindrical" : "conical");
+      EmitNumber(out, "sun_distance", env.solar_pressure->sun_distance);
       out << YAML::EndMap;
     }
     if (env.atmosphere) {
@@ -855,7 +933,6 @@ void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
       EmitNumber(out, "density", a.density0);
       EmitNumber(out, "reference_altitude", a.reference_altitude);
       EmitNumber(out, "scale_height", a.scale_height);
-      EmitNumber(out, "body_radius", a.body_radius);
       out << YAML::EndMap;
     }
     out << YAML::EndMap;

@@ -20,6 +20,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/control/control_system.h"
+#include "core/dynamics/commanded_coordinates.h"
 #include "core/dynamics/generalized_inputs.h"
 #include "core/dynamics/multibody_kinematics.h"
 #include "core/dynamics/sensor_outputs.h"
@@ -156,6 +158,9 @@ class StateMap {
 
   // Closure error of the constrained coordinates of all loop hinges at positions y.head(nq).
   Eigen::VectorXd Closure(const Eigen::VectorXd& y) const {
+    // Commanded coordinates of loop hinges take their targets from the auxiliary states.
+    if (!model_.commanded_coordinates().empty())
+      dynamics::SetCommandedTargets(model_, y, loop_ws_.get());
     dynamics::UpdatePositions(model_, t_, y.head(model_.num_positions()), loop_ws_.get());
     std::vector<double> c;
     for (int k : model_.loop_hinges())
@@ -360,8 +365,18 @@ bool FindModelEquilibrium(const Model& model, double t, Eigen::VectorXd* y,
   return true;
 }
 
-bool MakeModelLinearizationProblem(const OperatingPointRequest& request,
-                                   ModelLinearizationProblem* problem, Diagnostics* diagnostics) {
+namespace {
+
+// The model, its operating point and the map to the linear state (shared by the closed-loop and
+// the plant/controller linearizations).
+struct OperatingPoint {
+  std::shared_ptr<const Model> model;
+  std::shared_ptr<const StateMap> map;
+  double t = 0.0;
+};
+
+bool FindOperatingPoint(const OperatingPointRequest& request, OperatingPoint* op,
+                        Diagnostics* diagnostics) {
   const ModelSpec spec = io::ReadModelFile(request.model_path, diagnostics);
   if (diagnostics->has_errors()) return false;
   const std::shared_ptr<const Model> model = Compile(spec, CompileOptions{}, diagnostics);
@@ -429,6 +444,21 @@ bool MakeModelLinearizationProblem(const OperatingPointRequest& request,
     const Eigen::VectorXd y_dot_ref = EvalModel(*model, t, map->y_ref(), Eigen::VectorXd(), &ws);
     map->SetReferenceRates(y_dot_ref);
   }
+  op->model = model;
+  op->map = map;
+  op->t = t;
+  return true;
+}
+
+}  // namespace
+
+bool MakeModelLinearizationProblem(const OperatingPointRequest& request,
+                                   ModelLinearizationProblem* problem, Diagnostics* diagnostics) {
+  OperatingPoint op;
+  if (!FindOperatingPoint(request, &op, diagnostics)) return false;
+  const std::shared_ptr<const Model>& model = op.model;
+  const std::shared_ptr<const StateMap>& map = op.map;
+  const double t = op.t;
   problem->f = MakeModelFunction(model, map);
   problem->t = t;
   problem->x0 = map->z_ref();
@@ -454,6 +484,157 @@ bool LinearizeModel(const OperatingPointRequest& request, const LinearizationOpt
   if (options != nullptr && o.variable_scale.size() == 0) o.variable_scale = problem.options.variable_scale;
   *sys = Linearize(problem.f, problem.t, problem.x0, problem.u0, problem.state_names,
                    problem.input_names, problem.output_names, o, report);
+  return true;
+}
+
+namespace {
+
+// Appends the entries of `extra` not yet in *list.
+void AppendNew(const std::vector<int>& extra, std::vector<int>* list) {
+  for (int i : extra)
+    if (std::find(list->begin(), list->end(), i) == list->end()) list->push_back(i);
+}
+
+void MergeReport(const LinearizationReport& part, const std::string& prefix, LinearizationReport* all) {
+  all->converged = all->converged && part.converged;
+  all->num_evaluations += part.num_evaluations;
+  for (const std::string& m : part.messages) all->messages.push_back(prefix + m);
+}
+
+}  // namespace
+
+bool LinearizeModelPlantController(const OperatingPointRequest& request,
+                                   const LinearizationOptions* options, PlantControllerLoop* loop,
+                                   LinearizationReport* report, Diagnostics* diagnostics) {
+  OperatingPoint op;
+  if (!FindOperatingPoint(request, &op, diagnostics)) return false;
+  const std::shared_ptr<const Model> model = op.model;
+  const std::shared_ptr<const StateMap> map = op.map;
+  const double t = op.t;
+  const control::ControlSystem* control = model->control();
+  if (control == nullptr) {
+    diagnostics->Error(SourceLoc{request.model_path}, "controllers",
+                       "the model has no controllers: the plant/controller partition of the typed "
+                       "transfer functions comes from the controllers' roles",
+                       "add a 'controllers:' section, or give a state space with --partition FILE");
+    return false;
+  }
+  // Loop signals (X_ss first) and commands (B first), all controllers together.
+  std::vector<int> signals, commands;
+  for (const control::ControllerRoles& r : control->roles()) AppendNew(r.sensor_signals, &signals);
+  const int ns = static_cast<int>(signals.size());
+  AppendNew(control->used_signals(), &signals);
+  for (const control::ControllerRoles& r : control->roles()) AppendNew(r.control_outputs, &commands);
+  const int nb = static_cast<int>(commands.size());
+  AppendNew(control->driven_commands(), &commands);
+  std::vector<int> plant_outputs = signals;  // then the signals no controller reads
+  std::vector<int> all_signals(model->control_signal_names().size());
+  for (size_t i = 0; i < all_signals.size(); ++i) all_signals[i] = static_cast<int>(i);
+  AppendNew(all_signals, &plant_outputs);
+  // Linear states: the controllers' continuous states are a block of the model state.
+  const int c0 = model->control_state_offset(), nc = control->num_continuous_states();
+  std::vector<int> z_plant, z_ctrl;
+  std::vector<bool> is_ctrl(static_cast<size_t>(map->size()), false);
+  for (int i = c0; i < c0 + nc; ++i) {
+    z_ctrl.push_back(map->z_index(i));
+    is_ctrl[static_cast<size_t>(map->z_index(i))] = true;
+  }
+  for (int i = 0; i < map->size(); ++i)
+    if (!is_ctrl[static_cast<size_t>(i)]) z_plant.push_back(i);
+  // The operating point's signals and commands.
+  const int nspeeds = model->num_speeds();
+  const int ncmd = static_cast<int>(model->control_command_names().size());
+  Eigen::VectorXd s_ref, c_ref;
+  Eigen::VectorXd x_d;
+  {
+    dynamics::Workspace ws(*model);
+    EvalModel(*model, t, map->y_ref(), Eigen::VectorXd(), &ws);
+    s_ref = ws.control_signals;
+    c_ref = ws.control_commands;
+    x_d = ws.control_discrete;
+  }
+  const Eigen::VectorXd z_ref = map->z_ref();
+  // Plant: the controllers still run inside the engine, so their commands are cancelled through
+  // the command inputs (an evaluation without inputs gives them first; sensor signals do not
+  // depend on commands, so the second evaluation's controller commands are the same).
+  auto ws = std::make_shared<dynamics::Workspace>(*model);
+  DynamicsFunction f_plant = [=](double tt, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                                 Eigen::VectorXd* x_dot, Eigen::VectorXd* y_out) {
+    Eigen::VectorXd z = z_ref;
+    for (size_t i = 0; i < z_plant.size(); ++i) z(z_plant[i]) = x(static_cast<Eigen::Index>(i));
+    const Eigen::VectorXd y = map->ToModelState(z);
+    EvalModel(*model, tt, y, Eigen::VectorXd(), ws.get());
+    Eigen::VectorXd inputs = Eigen::VectorXd::Zero(nspeeds + ncmd);
+    inputs.tail(ncmd) = c_ref - ws->control_commands;
+    for (size_t k = 0; k < commands.size(); ++k) inputs(nspeeds + commands[k]) += u(static_cast<Eigen::Index>(k));
+    const Eigen::VectorXd y_dot = EvalModel(*model, tt, y, inputs, ws.get());
+    const Eigen::VectorXd z_dot = map->ToLinearRate(y, y_dot);
+    x_dot->resize(static_cast<Eigen::Index>(z_plant.size()));
+    for (size_t i = 0; i < z_plant.size(); ++i) (*x_dot)(static_cast<Eigen::Index>(i)) = z_dot(z_plant[i]);
+    if (y_out != nullptr) {
+      y_out->resize(static_cast<Eigen::Index>(plant_outputs.size()));
+      for (size_t k = 0; k < plant_outputs.size(); ++k)
+        (*y_out)(static_cast<Eigen::Index>(k)) = ws->control_signals(plant_outputs[k]);
+    }
+  };
+  // Controller: the ControlSystem alone, the other signals at their operating-point values.
+  DynamicsFunction f_ctrl = [=](double tt, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                                Eigen::VectorXd* x_dot, Eigen::VectorXd* y_out) {
+    Eigen::VectorXd s = s_ref;
+    for (size_t k = 0; k < signals.size(); ++k) s(signals[k]) = u(static_cast<Eigen::Index>(k));
+    Eigen::VectorXd cmd = Eigen::VectorXd::Zero(ncmd);
+    control->CalcOutputsAndDerivatives(tt, x, x_d, s, &cmd, x_dot);
+    if (y_out != nullptr) {
+      y_out->resize(static_cast<Eigen::Index>(commands.size()));
+      for (size_t k = 0; k < commands.size(); ++k) (*y_out)(static_cast<Eigen::Index>(k)) = cmd(commands[k]);
+    }
+  };
+  auto names = [](const std::vector<std::string>& all, const std::vector<int>& idx) {
+    std::vector<std::string> out;
+    for (int i : idx) out.push_back(all[static_cast<size_t>(i)]);
+    return out;
+  };
+  const std::vector<std::string> command_names = names(model->control_command_names(), commands);
+  const std::vector<std::string> signal_names = names(model->control_signal_names(), signals);
+  Eigen::VectorXd xp0(static_cast<Eigen::Index>(z_plant.size())), xk0(nc);
+  for (size_t i = 0; i < z_plant.size(); ++i) xp0(static_cast<Eigen::Index>(i)) = z_ref(z_plant[i]);
+  for (int i = 0; i < nc; ++i) xk0(i) = z_ref(z_ctrl[static_cast<size_t>(i)]);
+  Eigen::VectorXd sk0(static_cast<Eigen::Index>(signals.size()));
+  for (size_t k = 0; k < signals.size(); ++k) sk0(static_cast<Eigen::Index>(k)) = s_ref(signals[k]);
+  LinearizationOptions o = options != nullptr ? *options : LinearizationOptions{};
+  LinearizationReport rep_p, rep_k;
+  try {
+    o.variable_scale = Eigen::VectorXd::Ones(xp0.size() + static_cast<Eigen::Index>(commands.size()));
+    loop->plant = Linearize(f_plant, t, xp0, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(commands.size())),
+                            names(map->names(), z_plant), command_names,
+                            names(model->control_signal_names(), plant_outputs), o, &rep_p);
+    o.variable_scale = Eigen::VectorXd::Ones(nc + sk0.size());
+    loop->controller = Linearize(f_ctrl, t, xk0, sk0, names(map->names(), z_ctrl), signal_names,
+                                 command_names, o, &rep_k);
+  } catch (const std::runtime_error& e) {
+    diagnostics->Error(SourceLoc{request.model_path}, "linearization", e.what());
+    return false;
+  }
+  loop->num_sensors = ns;
+  loop->num_control_outputs = nb;
+  loop->feedback_channels.clear();
+  loop->warnings.clear();
+  if (static_cast<int>(signals.size()) > ns || static_cast<int>(commands.size()) > nb) {
+    std::string side;
+    for (size_t k = ns; k < signals.size(); ++k) side += " " + signal_names[k];
+    for (size_t k = nb; k < commands.size(); ++k) side += " " + command_names[k];
+    loop->warnings.push_back("signals/commands of the controllers outside the roles (X_ss, B) form side "
+                             "loops that stay closed in Types III..VII and are absent in I and II:" + side);
+  }
+  if (control->num_discrete_states() > 0) {
+    loop->warnings.push_back("sampled controller blocks are held at their values at the operating "
+                             "point (no continuous-time equivalent): their paths are open");
+  }
+  if (report != nullptr) {
+    *report = LinearizationReport{};
+    MergeReport(rep_p, "plant: ", report);
+    MergeReport(rep_k, "controller: ", report);
+  }
   return true;
 }
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/linear/linearize.h"
+#include "core/linear/plant_controller.h"
 #include "core/linear/state_space.h"
 #include "core/model/diagnostics.h"
 #include "core/model/model.h"
@@ -80,5 +81,25 @@ bool MakeModelLinearizationProblem(const OperatingPointRequest& request,
 /// MakeModelLinearizationProblem + Linearize. `method` overrides problem.options.method when set.
 bool LinearizeModel(const OperatingPointRequest& request, const LinearizationOptions* options,
                     StateSpace* sys, LinearizationReport* report, Diagnostics* diagnostics);
+
+/// The report's plant/controller partition (CR-144020 III-29, III-30) of a model with
+/// `controllers:`, from the controllers' roles (declared, or the defaults of
+/// control::ControllerRolesSpec), all controllers together: X_ss = the union of their
+/// sensor_signals, B = the union of their control_outputs. Two linearizations about the same
+/// operating point (docs/linear-analysis.md "Plant/controller partition of a model"):
+///  * plant: the model with the controllers' commands replaced by inputs (controller states
+///    removed from the linear state, held at the operating point), inputs = the loop commands
+///    (B, then the other commands the controllers drive, as deviations from their operating-point
+///    values), outputs = Model::control_signal_names() (X_ss, then the other signals the
+///    controllers read, then the rest);
+///  * controller: ControlSystem evaluated alone, states = its continuous states, inputs = the
+///    loop signals (X_ss first), outputs = the loop commands (B first); sampled blocks are held at
+///    their values (no continuous equivalent; a warning).
+/// `options` as for LinearizeModel (nullptr: the engine's defaults). *report (optional) gets the
+/// combined outcome (converged, evaluations, messages prefixed "plant: "/"controller: ").
+/// Returns false with *diagnostics on error (no controllers, model or operating-point problems).
+bool LinearizeModelPlantController(const OperatingPointRequest& request,
+                                   const LinearizationOptions* options, PlantControllerLoop* loop,
+                                   LinearizationReport* report, Diagnostics* diagnostics);
 
 }  // namespace flexdyn::linear

@@ -1,6 +1,7 @@
 #include "core/linear/plant_controller.h"
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -309,6 +310,181 @@ StateSpace MakeTypedTransferFunction(const PlantControllerModel& model, Transfer
   siso.input_names = {in_name};
   siso.output_names = {model.z.state_names[static_cast<size_t>(p)]};
   return siso;
+}
+
+// ------------------------------------------------------------------ PlantControllerLoop
+
+std::vector<std::string> PlantControllerLoop::sensor_names() const {
+  return {controller.input_names.begin(), controller.input_names.begin() + num_sensors};
+}
+
+std::vector<std::string> PlantControllerLoop::control_output_names() const {
+  return {controller.output_names.begin(), controller.output_names.begin() + num_control_outputs};
+}
+
+void ValidatePlantControllerLoop(const PlantControllerLoop& loop) {
+  ValidateStateSpace(loop.plant, "plant/controller loop: plant");
+  ValidateStateSpace(loop.controller, "plant/controller loop: controller");
+  const StateSpace& P = loop.plant;
+  const StateSpace& K = loop.controller;
+  if (K.num_outputs() != P.num_inputs()) {
+    throw std::invalid_argument("plant/controller loop: the controller has " +
+                                std::to_string(K.num_outputs()) + " outputs for " +
+                                std::to_string(P.num_inputs()) + " plant inputs");
+  }
+  if (K.num_inputs() > P.num_outputs()) {
+    throw std::invalid_argument("plant/controller loop: the controller reads " +
+                                std::to_string(K.num_inputs()) + " signals, the plant has " +
+                                std::to_string(P.num_outputs()) + " outputs");
+  }
+  if (loop.num_sensors < 0 || loop.num_sensors > K.num_inputs() || loop.num_control_outputs < 0 ||
+      loop.num_control_outputs > K.num_outputs()) {
+    throw std::invalid_argument("plant/controller loop: more sensor signals or control outputs than "
+                                "controller inputs or outputs");
+  }
+  for (int c : loop.feedback_channels) {
+    if (c < 0 || c >= loop.num_control_outputs) {
+      throw std::invalid_argument("plant/controller loop: feedback channel " + std::to_string(c + 1) +
+                                  " is not a control output");
+    }
+  }
+}
+
+namespace {
+
+// "R_T:name" -> "name" (the CLI shows typed inputs with this prefix).
+std::string StripPrefix(const std::string& s, const std::string& prefix) {
+  return s.compare(0, prefix.size(), prefix) == 0 ? s.substr(prefix.size()) : s;
+}
+
+StateSpace Siso(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::RowVectorXd& c,
+                double d, const std::vector<std::string>& state_names, const std::string& in,
+                const std::string& out) {
+  StateSpace siso;
+  siso.A = A;
+  siso.B = b;
+  siso.C = c;
+  siso.D = Eigen::MatrixXd::Constant(1, 1, d);
+  siso.state_names = state_names;
+  siso.input_names = {in};
+  siso.output_names = {out};
+  return siso;
+}
+
+}  // namespace
+
+StateSpace MakeTypedTransferFunction(const PlantControllerLoop& loop, TransferFunctionType type,
+                                     const std::string& input, const std::string& output) {
+  ValidatePlantControllerLoop(loop);
+  const StateSpace& P = loop.plant;
+  const StateSpace& K = loop.controller;
+  const int np = P.num_states(), nk = K.num_states();
+  const int mc = P.num_inputs();   // loop commands (B first)
+  const int ms = K.num_inputs();   // loop signals (X_ss first)
+  const int pp = P.num_outputs();  // plant outputs (loop signals first)
+  const int nb = loop.num_control_outputs, ns = loop.num_sensors;
+  const std::vector<std::string> sensors = loop.sensor_names();
+  const std::vector<std::string> controls = loop.control_output_names();
+  const bool input_is_rt = type == TransferFunctionType::kI || type == TransferFunctionType::kIII ||
+                           type == TransferFunctionType::kV || type == TransferFunctionType::kVII;
+  const int q = input_is_rt
+                    ? ResolveChannel(controls, StripPrefix(input, "R_T:"), "control output (R_T channel)")
+                    : ResolveChannel(sensors, StripPrefix(input, "R_s:"), "sensor signal (R_s channel)");
+  const std::string in_name = (input_is_rt ? "R_T:" : "R_s:") + (input_is_rt ? controls : sensors)[static_cast<size_t>(q)];
+  // Types I and II: one block alone (the other one's states would only add decoupling zeros).
+  if (type == TransferFunctionType::kI) {  // III-50, III-51: X_ss / R_T = -G
+    const int p = ResolveChannel(sensors, output, "sensor signal");
+    return Siso(P.A, -P.B.col(q), P.C.row(p), -P.D(p, q), P.state_names, in_name, sensors[static_cast<size_t>(p)]);
+  }
+  if (type == TransferFunctionType::kII) {  // III-54: B / X_ss = H
+    const int p = ResolveChannel(controls, output, "control output");
+    return Siso(K.A, K.B.col(q), K.C.row(p), K.D(p, q), K.state_names, in_name, controls[static_cast<size_t>(p)]);
+  }
+  // Which connections are made: u = Mu y_k + e_u r,  s = Ms y_p[0..ms) + e_s r.
+  Eigen::VectorXd mu = Eigen::VectorXd::Ones(mc), msk = Eigen::VectorXd::Ones(ms);
+  if (type == TransferFunctionType::kIII) mu.head(nb).setZero();  // III-56: a14 = a24 = 0
+  if (type == TransferFunctionType::kIV) msk.head(ns).setZero();  // III-58: a32 = a42 = 0
+  if (type == TransferFunctionType::kVII) {                        // III-63
+    mu.head(nb).setZero();
+    for (int c : loop.feedback_channels) mu(c) = 1.0;
+  }
+  Eigen::VectorXd e_u = Eigen::VectorXd::Zero(mc), e_s = Eigen::VectorXd::Zero(ms);
+  if (input_is_rt) {
+    e_u(q) = -1.0;  // the plant sees B - R_T (b_T = -a14)
+  } else {
+    e_s(q) = 1.0;   // the controller sees X_ss + R_s (b_s = a32)
+  }
+  const Eigen::MatrixXd Mu = mu.asDiagonal();
+  const Eigen::MatrixXd Ms = msk.asDiagonal();
+  const Eigen::MatrixXd Cs = P.C.topRows(ms), Ds = P.D.topRows(ms);  // s rows of the plant
+  // y_k = C_k x_k + D_k (Ms (C_s x_p + D_s u) + e_s r), u = Mu y_k + e_u r:
+  // (I - D_k Ms D_s Mu) y_k = D_k Ms C_s x_p + C_k x_k + D_k (Ms D_s e_u + e_s) r.
+  const Eigen::MatrixXd W = Eigen::MatrixXd::Identity(mc, mc) - K.D * Ms * Ds * Mu;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W);
+  if (mc > 0 && qr.rank() < mc) {
+    throw std::invalid_argument("typed transfer function: algebraic loop between the plant's and the "
+                                "controller's feedthrough (I - D_k D_p is singular)");
+  }
+  Eigen::MatrixXd rhs_x(mc, np + nk);
+  rhs_x << K.D * Ms * Cs, K.C;
+  const Eigen::MatrixXd Yx = mc > 0 ? Eigen::MatrixXd(qr.solve(rhs_x)) : Eigen::MatrixXd::Zero(0, np + nk);
+  const Eigen::VectorXd Yr = mc > 0 ? Eigen::VectorXd(qr.solve(K.D * (Ms * Ds * e_u + e_s)))
+                                    : Eigen::VectorXd::Zero(0);
+  const Eigen::MatrixXd Ux = Mu * Yx;
+  const Eigen::VectorXd Ur = Mu * Yr + e_u;
+  Eigen::MatrixXd Px(pp, np + nk);
+  Px << P.C, Eigen::MatrixXd::Zero(pp, nk);
+  Px += P.D * Ux;
+  const Eigen::VectorXd Pr = P.D * Ur;
+  const Eigen::MatrixXd Sx = Ms * Px.topRows(ms);
+  const Eigen::VectorXd Sr = Ms * Pr.head(ms) + e_s;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(np + nk, np + nk);
+  A.topLeftCorner(np, np) = P.A;
+  A.bottomRightCorner(nk, nk) = K.A;
+  A.topRows(np) += P.B * Ux;
+  A.bottomRows(nk) += K.B * Sx;
+  Eigen::VectorXd b(np + nk);
+  b << P.B * Ur, K.B * Sr;
+  std::vector<std::string> states = P.state_names;
+  states.insert(states.end(), K.state_names.begin(), K.state_names.end());
+  // The output row.
+  Eigen::RowVectorXd c = Eigen::RowVectorXd::Zero(np + nk);
+  double d = 0.0;
+  std::string out_name;
+  auto plant_output = [&](int p) {
+    c = Px.row(p);
+    d = Pr(p);
+    out_name = P.output_names[static_cast<size_t>(p)];
+  };
+  auto controller_output = [&](int p) {
+    c = Yx.row(p);
+    d = Yr(p);
+    out_name = K.output_names[static_cast<size_t>(p)];
+  };
+  switch (type) {
+    case TransferFunctionType::kIV:
+      plant_output(ResolveChannel(sensors, output, "sensor signal"));
+      break;
+    case TransferFunctionType::kIII:
+    case TransferFunctionType::kVII:
+      controller_output(ResolveChannel(controls, output, "control output"));
+      break;
+    default: {  // V, VI: any state or output
+      std::vector<std::string> all = states;
+      all.insert(all.end(), P.output_names.begin(), P.output_names.end());
+      all.insert(all.end(), K.output_names.begin(), K.output_names.end());
+      const int p = ResolveChannel(all, output, "state or output");
+      if (p < np + nk) {
+        c(p) = 1.0;
+        out_name = states[static_cast<size_t>(p)];
+      } else if (p < np + nk + pp) {
+        plant_output(p - np - nk);
+      } else {
+        controller_output(p - np - nk - pp);
+      }
+    }
+  }
+  return Siso(A, b, c, d, states, in_name, out_name);
 }
 
 }  // namespace flexdyn::linear

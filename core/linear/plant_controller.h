@@ -15,6 +15,9 @@
 //    external inputs are R_T (b_T = [-a14; -a24; 0; 0]) and R_s (b_s = [0; 0; a32; a42]).
 // 3. Types I..VII: a reduced matrix R and an input column b (III-49 to III-63); the output is one
 //    state of Z, so each is a SISO state space (R, b, e_p^T, 0).
+// 4. PlantControllerLoop: the same types by interconnecting a plant and a controller given as
+//    two state spaces, for controllers whose outputs B are not states (direct feedthrough);
+//    FlexDyn models use it (core/linear/model_linearization.h, LinearizeModelPlantController).
 
 #include <Eigen/Core>
 #include <string>
@@ -85,6 +88,47 @@ std::string ToString(TransferFunctionType type);
 /// and X_ss (II, IV, VI); `output` is a sensor (I, IV), a control output (II, III, VII) or any
 /// state of Z (V, VI). Indices are 1-based within the group; names are Z state names.
 StateSpace MakeTypedTransferFunction(const PlantControllerModel& model, TransferFunctionType type,
+                                     const std::string& input, const std::string& output);
+
+/// The partition III-29/III-30 as an interconnection of two linear systems, for loops whose
+/// control outputs B are not states (a controller with direct feedthrough, e.g. a PD gain):
+///   plant       x_p' = A_p x_p + B_p u,  y_p = C_p x_p + D_p u;   u = [B; other loop commands]
+///   controller  x_k' = A_k x_k + B_k s,  y_k = C_k x_k + D_k s;   s = [X_ss; other loop signals]
+/// The controller reads the first controller.num_inputs() plant outputs (s) and drives all plant
+/// inputs (y_k = u); the plant may have more outputs after s. With no cut, u = y_k and s = the
+/// first plant outputs: the closed loop (positive feedback as written: H carries the sign, e.g.
+/// H = -(kp + kd s)). The "other" signals and commands (not X_ss, not B) form side loops that
+/// stay closed in Types III..VII and are absent in Types I (plant alone) and II (controller
+/// alone), exactly as a31, a13 != 0 in the state-space form.
+struct PlantControllerLoop {
+  StateSpace plant;       ///< inputs: the loop commands (B first); outputs: signals (X_ss first)
+  StateSpace controller;  ///< inputs: the loop signals (X_ss first); outputs: the loop commands
+  int num_sensors = 0;          ///< X_ss: the first num_sensors controller inputs
+  int num_control_outputs = 0;  ///< B: the first num_control_outputs controller outputs
+  std::vector<int> feedback_channels;  ///< Type VII: 0-based B indices that keep feeding back
+  std::vector<std::string> warnings;   ///< side loops, held sampled blocks, ...
+
+  std::vector<std::string> sensor_names() const;          ///< X_ss (controller input names)
+  std::vector<std::string> control_output_names() const;  ///< B (controller output names)
+};
+
+/// Throws std::invalid_argument when the sizes of a PlantControllerLoop do not fit together.
+void ValidatePlantControllerLoop(const PlantControllerLoop& loop);
+
+/// The SISO system of a report type for a PlantControllerLoop, with the same meaning and signs
+/// as for a PlantControllerModel (docs/linear-analysis.md "Transfer-function types"): R_T enters
+/// the plant as u_B = B - R_T (b_T = -a14), R_s the controller as X_ss + R_s (b_s = a32).
+///   I    X_ss^p / R_T^q: plant alone (A_p, -B_p e_q, C_p row p, -D_p)
+///   II   B^p / X_ss^q:   controller alone (A_k, B_k e_q, C_k row p, D_k)
+///   III  B^p / R_T^q:    all B cut from the plant          IV  X_ss^p / R_s^q: X_ss cut from H
+///   V    Z^p / R_T^q, VI Z^p / R_s^q: closed loop          VII as III, `feedback_channels` closed
+/// `input`: a B name (R_T; "R_T:" prefix allowed) or an X_ss name (R_s; "R_s:" allowed), or a
+/// 1-based index in that group. `output`: X_ss (I, IV) or B (II, III, VII) by name or index; for
+/// V and VI any plant state, controller state, plant output or controller output, by name or by
+/// 1-based index in that combined list. States of III..VII: [x_p; x_k] with their names. The
+/// result may have D != 0 (feedthrough controller). Throws std::invalid_argument for an unknown
+/// channel or an algebraic loop (I - D_k D_p singular).
+StateSpace MakeTypedTransferFunction(const PlantControllerLoop& loop, TransferFunctionType type,
                                      const std::string& input, const std::string& output);
 
 }  // namespace flexdyn::linear

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/dynamics/reference_orbit.h"
 #include "core/model/model.h"
 
 namespace flexdyn {
@@ -131,19 +132,35 @@ void CompileEnvironment(const ModelSpec& spec, Model* model, Diagnostics* diags)
   }
   if (es.central_body) {
     const CentralBodySpec& cb = *es.central_body;
+    const OrbitSpec& o = cb.orbit;
+    const bool circular = o.type == OrbitSpec::Type::kCircular;
+    const double a = circular ? o.radius : o.semi_major_axis;
     if (!(cb.mu > 0.0))
       diags->Error(cb.loc, "environment.central_body.mu", "mu must be positive");
-    if (!(cb.orbit.radius > 0.0))
-      diags->Error(cb.orbit.loc, "environment.central_body.orbit.radius",
-                   "the orbit radius must be positive");
-    if (cb.mu > 0.0 && cb.orbit.radius > 0.0) {
+    if (!(a > 0.0))
+      diags->Error(o.loc, circular ? "environment.central_body.orbit.radius"
+                                   : "environment.central_body.orbit.semi_major_axis",
+                   "the orbit size must be positive");
+    const double e = circular ? 0.0 : o.eccentricity;
+    if (!(e >= 0.0 && e < 1.0))
+      diags->Error(o.loc, "environment.central_body.orbit.eccentricity",
+                   "the eccentricity must be in [0, 1)");
+    else if (a > 0.0 && a * (1.0 - e) <= cb.radius)
+      diags->Warning(o.loc, "environment.central_body.orbit",
+                     "the periapsis is inside the central body (radius " +
+                         std::to_string(cb.radius) + " m)");
+    if (cb.mu > 0.0 && a > 0.0 && e >= 0.0 && e < 1.0) {
       env.central_body = true;
       env.mu = cb.mu;
-      env.orbit_radius = cb.orbit.radius;
-      env.inclination = cb.orbit.inclination;
-      env.raan = cb.orbit.raan;
-      env.arg_latitude0 = cb.orbit.arg_latitude0;
-      env.mean_motion = std::sqrt(cb.mu / (cb.orbit.radius * cb.orbit.radius * cb.orbit.radius));
+      env.body_radius = cb.radius;
+      env.semi_major_axis = a;
+      env.eccentricity = e;
+      env.inclination = o.inclination;
+      env.raan = o.raan;
+      env.arg_periapsis = circular ? 0.0 : o.arg_periapsis;
+      env.mean_anomaly0 =
+          circular ? o.arg_latitude0 : dynamics::MeanAnomalyFromTrue(o.true_anomaly0, e);
+      env.mean_motion = std::sqrt(cb.mu / (a * a * a));
     }
   }
   if (es.solar_pressure) {
@@ -155,19 +172,33 @@ void CompileEnvironment(const ModelSpec& spec, Model* model, Diagnostics* diags)
       env.solar_pressure = true;
       env.sun_N = sp.sun_direction_N.normalized();
       env.solar_pressure_N_m2 = sp.pressure;
+      env.sun_distance = sp.sun_distance;
+      using Shadow = SolarPressureSpec::Shadow;
+      switch (sp.shadow) {
+        case Shadow::kDefault:
+          env.shadow = env.central_body ? Environment::Shadow::kConical : Environment::Shadow::kNone;
+          break;
+        case Shadow::kNone: env.shadow = Environment::Shadow::kNone; break;
+        case Shadow::kCylindrical: env.shadow = Environment::Shadow::kCylindrical; break;
+        case Shadow::kConical: env.shadow = Environment::Shadow::kConical; break;
+      }
+      if (env.shadow != Environment::Shadow::kNone && !env.central_body) {
+        diags->Warning(sp.loc, "environment.solar_pressure.shadow",
+                       "no central_body casts a shadow: the model is always in sunlight");
+        env.shadow = Environment::Shadow::kNone;
+      }
     }
   }
   if (es.atmosphere) {
     const AtmosphereSpec& a = *es.atmosphere;
-    if (a.density0 < 0.0 || a.scale_height < 0.0 || !(a.body_radius > 0.0)) {
+    if (a.density0 < 0.0 || a.scale_height < 0.0) {
       diags->Error(a.loc, "environment.atmosphere",
-                   "density and scale height must not be negative, the body radius positive");
+                   "density and scale height must not be negative");
     } else {
       env.atmosphere = true;
       env.density0 = a.density0;
       env.reference_altitude = a.reference_altitude;
       env.scale_height = a.scale_height;
-      env.body_radius = a.body_radius;
       if (a.scale_height > 0.0 && !env.central_body)
         diags->Warning(a.loc, "environment.atmosphere.scale_height",
                        "without a central body the density is constant (density0)");
@@ -217,6 +248,23 @@ void CompileEnvironment(const ModelSpec& spec, Model* model, Diagnostics* diags)
     if (body == body_index.end() || M.body(body->second).num_modes == 0) {
       diags->Error(ts.loc, field + ".body", "'" + ts.body + "' is not a flexible body",
                    "thermal deformation acts on the modal coordinates of a flexible body");
+      continue;
+    }
+    if (ts.law == ThermalSpec::Law::kCommand) {
+      bool duplicate = false;
+      for (const ThermalDeformation& other : M.thermal_)
+        duplicate = duplicate || (other.commanded && other.body == body->second);
+      if (duplicate) {
+        diags->Error(ts.loc, field + ".body", "a second commanded thermal model on '" + ts.body + "'",
+                     "one 'model: command' per body: its commands thermal." + ts.body +
+                         ".xi1 .. xiN carry the whole thermal deformation");
+        continue;
+      }
+      ThermalDeformation th;
+      th.body = body->second;
+      th.commanded = true;
+      th.xi_sun = Eigen::VectorXd::Zero(M.body(body->second).num_modes);
+      M.thermal_.push_back(th);  // command_index: CompileControllers
       continue;
     }
     if (sensor == sensor_index.end()) {

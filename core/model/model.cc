@@ -70,6 +70,27 @@ SpringLaw CompileSpring(const SpringSpec& spec, const std::string& field, Diagno
   return law;
 }
 
+// Checks of a commanded coordinate's servo law (docs/model-format.md "Commanded coordinates").
+// The model-file reader makes the same checks at the key's line; these catch specs built in code.
+void CompileCommanded(const CoordinateSpec& cs, const std::string& field, Diagnostics* diags) {
+  const CommandedSpec& c = cs.commanded;
+  const bool rate_servo = c.kind == CommandedSpec::Kind::kRate;
+  if (c.rate_limit < 0.0 || c.acceleration_limit < 0.0)
+    diags->Error(c.loc, field, "rate_limit and acceleration_limit must not be negative",
+                 "0 means no limit");
+  if ((rate_servo || c.rate_limit > 0.0) && !(c.servo_time_constant > 0.0))
+    diags->Error(c.loc, field + ".servo_time_constant",
+                 rate_servo ? "a rate-commanded coordinate needs servo_time_constant > 0"
+                            : "a rate_limit on an acceleration-commanded coordinate needs "
+                              "servo_time_constant > 0 (the time constant of the approach to the limit)",
+                 "add e.g. 'servo_time_constant: 0.05 s' (acceleration = (command - rate) / "
+                 "servo_time_constant)");
+  if (c.rate_limit > 0.0 && std::abs(cs.rate) > c.rate_limit)
+    diags->Warning(c.loc, field + ".rate", "initial rate " + Num(cs.rate) +
+                   " exceeds rate_limit " + Num(c.rate_limit) +
+                   ": the servo brings it back within the limit");
+}
+
 }  // namespace
 
 double SpringLaw::Force(double x, double x_dot) const {
@@ -173,6 +194,8 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
     try {
       if (bs.flexible && bs.flexible->source == FlexibleSpec::Source::kFiniteElement) {
         body.inertia = dynamics::MakeInertiaFromFiniteElements(bs.flexible->fe);
+        body.fe_node_positions_B = bs.flexible->fe.node_positions_B;
+        body.fe_mode_shapes = bs.flexible->fe.mode_shapes;
         if (bs.mass_properties_given && std::abs(bs.mass - body.inertia.mass()) > 1e-3 * bs.mass)
           diags->Warning(bs.loc, field + ".mass",
                          "given mass " + Num(bs.mass) + " kg differs from the FE mass " +
@@ -189,6 +212,8 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
       continue;
     }
     body.num_modes = body.inertia.num_modes;
+    if (body.fe_mode_shapes.cols() > body.num_modes)
+      body.fe_mode_shapes = body.fe_mode_shapes.leftCols(body.num_modes).eval();
     const int n = body.num_modes;
     if (!(body.inertia.size() > 0) || !(body.inertia.mass() > 0.0)) {
       diags->Error(bs.loc, field + ".mass", "mass must be positive");
@@ -323,10 +348,14 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
         }
         cc.initial = cc.prescribed.Value(0.0);
       }
+      if (cs.mode == CoordinateMode::kCommanded) {
+        CompileCommanded(cs, cfield, diags);
+        cc.commanded = cs.commanded;
+      }
       cc.spring = CompileSpring(cs.spring, cfield + ".spring", diags);
       if (cs.spring.present && cs.mode != CoordinateMode::kFree)
         diags->Warning(cs.spring.loc, cfield + ".spring",
-                       "a spring on a locked or prescribed coordinate does nothing");
+                       "a spring on a locked, prescribed or commanded coordinate does nothing");
       if (cs.mode == CoordinateMode::kFree) {
         hinge.free_coords.push_back(c);
         if (c < 3) ++free_rotations;
@@ -427,6 +456,24 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
 
   CompileEnvironment(spec, &M, diags);  // sensors, loads, environment (compile_environment.cc)
   CompileWheels(spec, &M, diags);       // momentum wheels: auxiliary states (compile_wheels.cc)
+  // Commanded hinge coordinates: target value and rate as auxiliary states after the wheels'.
+  for (int k = 0; k < M.num_hinges(); ++k) {
+    Hinge& h = M.hinges_[k];
+    for (int c : h.constrained_coords) {
+      CompiledCoordinate& cc = h.coords[c];
+      if (cc.mode != CoordinateMode::kCommanded) continue;
+      cc.aux_index = static_cast<int>(M.aux_state_names_.size());
+      const std::string name = "hinge." + h.name + "." + kHingeCoordinateNames[c];
+      M.aux_state_names_.push_back(name);
+      M.aux_state_names_.push_back(name + "_dot");
+      M.aux_state_is_speed_.push_back(false);
+      M.aux_state_is_speed_.push_back(true);
+      Eigen::VectorXd aux(M.aux_initial_state_.size() + 2);
+      aux << M.aux_initial_state_, cc.initial, cc.rate;
+      M.aux_initial_state_ = aux;
+      M.commanded_coordinates_.push_back({k, c});
+    }
+  }
   CompileControllers(spec, &M, diags);  // controller states (compile_controllers.cc)
 
   // ---- Initial state as the user thinks of it (CR-144020 p. II-6) ----------------------------

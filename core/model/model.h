@@ -46,6 +46,17 @@ struct CompiledCoordinate {
   double rate = 0.0;
   TimeFunction prescribed;
   SpringLaw spring;
+  /// kCommanded (core/dynamics/commanded_coordinates.h): the servo law; the target value is at
+  /// y(aux_state_offset() + aux_index), its rate at + 1; the command is
+  /// control_command_names()[command_index].
+  CommandedSpec commanded;
+  int aux_index = -1;
+  int command_index = -1;
+};
+
+/// A commanded coordinate: coordinate `coord` (0..5) of hinge `hinge`.
+struct CommandedCoordinateRef {
+  int hinge = -1, coord = -1;
 };
 
 struct HingePoint {
@@ -67,7 +78,7 @@ struct Hinge {
   bool in_tree = true;
   bool p_is_parent = true;      ///< tree hinges: body p is nearer the ground than body q
   std::vector<int> free_coords;         ///< coordinate indices 0..5 with mode free
-  std::vector<int> constrained_coords;  ///< locked or prescribed: the rows of this hinge in II-5
+  std::vector<int> constrained_coords;  ///< locked, prescribed, commanded: rows of II-5
   int q_offset = -1, num_q = 0;         ///< slice of the position vector (tree hinges)
   int u_offset = -1, num_u = 0;         ///< slice of the full speed vector (tree hinges)
   int lambda_offset = 0;                ///< first row of this hinge in the constraint vector
@@ -78,6 +89,9 @@ struct Body {
   dynamics::BodyInertia inertia;
   Eigen::MatrixXd stiffness, damping;  ///< (N x N) modal [k], [C]
   std::vector<Eigen::MatrixXd> geometric_stiffness;  ///< 9 (N x N) load cases, or empty
+  /// FE bodies only (else empty), for deformed shapes: node positions (n_nodes x 3, m) and mode
+  /// shapes (6 n_nodes x N; x, y, z, rx, ry, rz per node), as in FiniteElementSpec.
+  Eigen::MatrixXd fe_node_positions_B, fe_mode_shapes;
   int num_modes = 0;
   int xi_offset = -1;     ///< slice of the position vector
   int xidot_offset = -1;  ///< slice of the full speed vector
@@ -108,20 +122,31 @@ struct Environment {
   bool uniform_gravity = false;
   Eigen::Vector3d g_N = Eigen::Vector3d::Zero();  ///< m/s^2, in N
   bool central_body = false;
-  double mu = 0.0;             ///< m^3/s^2
-  double orbit_radius = 0.0;   ///< m, circular reference orbit of the system origin
-  double inclination = 0.0, raan = 0.0, arg_latitude0 = 0.0;  ///< rad
-  double mean_motion = 0.0;    ///< n = sqrt(mu / radius^3), rad/s
+  double mu = 0.0;               ///< m^3/s^2
+  double body_radius = 0.0;      ///< m, radius of the central body (shadow, altitude)
+  // Keplerian reference orbit of the system origin (circular: e = 0, arg_periapsis = 0, M0 = u0).
+  double semi_major_axis = 0.0;  ///< m
+  double eccentricity = 0.0;
+  double inclination = 0.0, raan = 0.0, arg_periapsis = 0.0;  ///< rad
+  double mean_anomaly0 = 0.0;    ///< rad, at t = 0
+  double mean_motion = 0.0;      ///< n = sqrt(mu / a^3), rad/s
   bool solar_pressure = false;
-  Eigen::Vector3d sun_N = Eigen::Vector3d::UnitX();  ///< unit, toward the sun
+  Eigen::Vector3d sun_N = Eigen::Vector3d::UnitX();  ///< unit, from the central body toward the sun
   double solar_pressure_N_m2 = 0.0;
+  enum class Shadow { kNone, kCylindrical, kConical };
+  Shadow shadow = Shadow::kNone;  ///< eclipses by the central body (core/dynamics/eclipse.h)
+  double sun_distance = 1.495978707e11;  ///< m, from the central body's centre
+  double sun_radius = 6.957e8;           ///< m
   bool atmosphere = false;
-  double density0 = 0.0, reference_altitude = 0.0, scale_height = 0.0, body_radius = 0.0;
+  double density0 = 0.0, reference_altitude = 0.0, scale_height = 0.0;
 };
 
 /// A compiled thermal deformation model (core/dynamics/thermal_deformation.h).
 struct ThermalDeformation {
-  int body = -1, sensor = -1;
+  int body = -1, sensor = -1;  ///< sensor -1 when commanded
+  /// xi_thermal = control_commands[command_index ..+N] (thermal.<body>.xi1..N), else the sun law.
+  bool commanded = false;
+  int command_index = -1;
   Eigen::Vector3d normal_S = Eigen::Vector3d::UnitZ();
   Eigen::VectorXd xi_sun;  ///< (N)
 };
@@ -170,12 +195,14 @@ class Model {
   int num_positions() const { return num_q_; }
   int num_speeds() const { return num_u_; }  ///< all speeds, independent and dependent
   int num_independent_speeds() const { return static_cast<int>(independent_speeds_.size()); }
-  /// y = [q (num_positions); independent speeds; auxiliary states (wheel spin angles and rates)].
+  /// y = [q (num_positions); independent speeds; auxiliary states (wheel spin angles and rates,
+  /// commanded hinge coordinates and their rates, controller states)].
   int num_states() const { return num_q_ + num_independent_speeds() + num_aux_states(); }
   int num_aux_states() const { return static_cast<int>(aux_state_names_.size()); }
   int aux_state_offset() const { return num_q_ + num_independent_speeds(); }
   /// True if auxiliary state k (0-based within the auxiliary states) is a speed (a wheel's spin
-  /// rate) rather than a position-like state (spin angle, controller state).
+  /// rate, a commanded coordinate's rate) rather than a position-like state (spin angle,
+  /// commanded coordinate value, controller state).
   bool aux_state_is_speed(int k) const { return aux_state_is_speed_.at(k); }
   int num_constraints() const { return num_constraints_; }
   int max_body_size() const { return max_body_size_; }
@@ -211,12 +238,21 @@ class Model {
   /// The controllers (core/control/control_system.h), or nullptr without `controllers:`. Their
   /// continuous states follow the wheel states in y; their discrete states live in the run.
   const control::ControlSystem* control() const { return control_.get(); }
+  /// Commanded hinge coordinates (mode kCommanded), in hinge order; their auxiliary states
+  /// follow the wheel states.
+  const std::vector<CommandedCoordinateRef>& commanded_coordinates() const {
+    return commanded_coordinates_;
+  }
   /// y index of the first controller state.
-  int control_state_offset() const { return aux_state_offset() + num_wheel_states_; }
-  /// Inputs the controllers read: the sensor signals, then wheel.<name>.speed (and angle).
+  int control_state_offset() const {
+    return aux_state_offset() + num_wheel_states_ + 2 * static_cast<int>(commanded_coordinates_.size());
+  }
+  /// Inputs the controllers read: the sensor signals, then wheel.<name>.angle and .speed, then
+  /// hinge.<h>.<coord> and hinge.<h>.<coord>_dot of the commanded coordinates.
   const std::vector<std::string>& control_signal_names() const { return control_signal_names_; }
   /// Commands they may drive: wheel.<name>.torque, load.<name>.force_x .. torque_z (added to
-  /// the model's own time functions).
+  /// the model's own time functions), then hinge.<h>.<coord>.rate (or .acceleration) of the
+  /// commanded coordinates.
   const std::vector<std::string>& control_command_names() const { return control_command_names_; }
   /// Indices into wheels() of the wheels on body b.
   const std::vector<int>& wheels_on_body(int b) const { return wheels_on_body_.at(b); }
@@ -247,6 +283,7 @@ class Model {
   std::vector<bool> aux_state_is_speed_;
   Eigen::VectorXd aux_initial_state_;
   int num_wheel_states_ = 0;
+  std::vector<CommandedCoordinateRef> commanded_coordinates_;
   std::shared_ptr<const control::ControlSystem> control_;
   std::vector<std::string> control_signal_names_, control_command_names_;
 };

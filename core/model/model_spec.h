@@ -32,15 +32,31 @@ struct SpringSpec {
   SourceLoc loc;
 };
 
-enum class CoordinateMode { kFree, kLocked, kPrescribed };
+enum class CoordinateMode { kFree, kLocked, kPrescribed, kCommanded };
+
+/// How a controller drives a commanded coordinate (docs/model-format.md "Commanded
+/// coordinates"). The coordinate is constrained like a prescribed one (a row of II-5); its target
+/// value and rate are auxiliary states and its target acceleration is
+///   kRate:         a = (clamp(u, +-rate_limit) - rate) / servo_time_constant  (first-order servo)
+///   kAcceleration: a = u, kept within [(-rate_limit - rate), (rate_limit - rate)] / servo_time_constant
+/// then clamped to +-acceleration_limit, with u the command hinge.<h>.<coord>.rate / .acceleration.
+struct CommandedSpec {
+  enum class Kind { kRate, kAcceleration };
+  Kind kind = Kind::kRate;
+  double servo_time_constant = 0.0;  ///< s; required (> 0) for kRate and with a rate limit
+  double rate_limit = 0.0;           ///< rad/s or m/s; 0 = none
+  double acceleration_limit = 0.0;   ///< rad/s^2 or m/s^2; 0 = none
+  SourceLoc loc;
+};
 
 /// One of the six relative coordinates of a hinge: theta1..3 (Euler angles, rad) or x, y, z
 /// (translation of q from p along the P triad, m).
 struct CoordinateSpec {
   CoordinateMode mode = CoordinateMode::kLocked;
-  double initial = 0.0;  ///< initial value (free), or the fixed value (locked)
-  double rate = 0.0;     ///< initial rate (free); ignored for locked
+  double initial = 0.0;  ///< initial value (free, commanded), or the fixed value (locked)
+  double rate = 0.0;     ///< initial rate (free, commanded); ignored for locked
   TimeFunctionSpec prescribed;  ///< used when mode == kPrescribed
+  CommandedSpec commanded;      ///< used when mode == kCommanded
   SpringSpec spring;
   SourceLoc loc;
 };
@@ -166,14 +182,21 @@ struct LoadSpec {
   SourceLoc loc;
 };
 
-/// Circular reference orbit of the system origin about the central body (docs/model-format.md
-/// "environment"): r_o(t) = radius * R_z(raan) R_x(inclination) [cos u, sin u, 0] in N, with the
-/// argument of latitude u(t) = arg_latitude0 + n t and n = sqrt(mu / radius^3).
-struct CircularOrbitSpec {
-  double radius = 0.0;         ///< m
-  double inclination = 0.0;    ///< rad
-  double raan = 0.0;           ///< right ascension of the ascending node, rad
-  double arg_latitude0 = 0.0;  ///< argument of latitude at t = 0, rad
+/// Reference orbit of the system origin about the central body (docs/model-format.md
+/// "environment"). Circular: r_o(t) = radius R_z(raan) R_x(inclination) [cos u, sin u, 0] in N
+/// with u(t) = arg_latitude0 + n t. Keplerian: the ellipse (semi_major_axis, eccentricity,
+/// inclination, raan, arg_periapsis) with true anomaly true_anomaly0 at t = 0.
+struct OrbitSpec {
+  enum class Type { kCircular, kKeplerian };
+  Type type = Type::kCircular;
+  double radius = 0.0;           ///< m (circular)
+  double semi_major_axis = 0.0;  ///< m (keplerian)
+  double eccentricity = 0.0;     ///< keplerian, 0 <= e < 1
+  double inclination = 0.0;      ///< rad
+  double raan = 0.0;             ///< right ascension of the ascending node, rad
+  double arg_periapsis = 0.0;    ///< rad (keplerian)
+  double arg_latitude0 = 0.0;    ///< argument of latitude at t = 0, rad (circular)
+  double true_anomaly0 = 0.0;    ///< true anomaly at t = 0, rad (keplerian)
   SourceLoc loc;
 };
 
@@ -181,7 +204,8 @@ struct CircularOrbitSpec {
 /// (CR-144020 eqs. II-113 to II-127).
 struct CentralBodySpec {
   double mu = 3.986004418e14;  ///< gravitational parameter G M, m^3/s^2 (default: Earth)
-  CircularOrbitSpec orbit;
+  double radius = 6378137.0;   ///< m, of the central body (shadow, atmosphere altitude)
+  OrbitSpec orbit;
   SourceLoc loc;
 };
 
@@ -189,6 +213,10 @@ struct CentralBodySpec {
 struct SolarPressureSpec {
   Eigen::Vector3d sun_direction_N = Eigen::Vector3d::UnitX();  ///< toward the sun, in N (any length)
   double pressure = 4.56e-6;  ///< N/m^2, solar flux / c at 1 AU
+  /// Eclipses by the central body; kDefault = conical with a central body, none without.
+  enum class Shadow { kDefault, kNone, kCylindrical, kConical };
+  Shadow shadow = Shadow::kDefault;
+  double sun_distance = 1.495978707e11;  ///< m, 1 AU
   SourceLoc loc;
 };
 
@@ -198,7 +226,6 @@ struct AtmosphereSpec {
   double density0 = 0.0;            ///< kg/m^3 at the reference altitude
   double reference_altitude = 0.0;  ///< m
   double scale_height = 0.0;        ///< m; 0 = constant density
-  double body_radius = 6378137.0;   ///< m, of the central body
   SourceLoc loc;
 };
 
@@ -213,8 +240,13 @@ struct EnvironmentSpec {
 
 /// Thermal deformation of a flexible body (CR-144020 section II.E): the elastic restoring force
 /// becomes -[k](xi - xi_thermal) with xi_thermal = xi_sun max(0, n . s), n an axis of a sensor
-/// triad and s the sun direction of environment.solar_pressure (a simple sun-angle model).
+/// triad and s the sun direction of environment.solar_pressure (a simple sun-angle model), or
+/// xi_thermal from user code through controller commands.
 struct ThermalSpec {
+  /// sun_angle: the built-in law above; command: xi_thermal is written by a controller (a block
+  /// diagram or a C plugin: user code) as the commands thermal.<body>.xi1..N.
+  enum class Law { kSunAngle, kCommand };
+  Law law = Law::kSunAngle;
   std::string body;       ///< a flexible body
   std::string sensor;     ///< sensor whose triad gives the sun-facing normal
   int normal_axis = 2;    ///< 0, 1, 2 = l, m, n

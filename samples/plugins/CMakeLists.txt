@@ -15,6 +15,7 @@ function(flexdyn_add_control_plugin target)
 endfunction()
 
 flexdyn_add_control_plugin(flexdyn_quaternion_feedback quaternion_feedback.c)
+flexdyn_add_control_plugin(flexdyn_thermal_lag thermal_lag.c)
 
 # Deliberately broken plugins for tests/unit/control/plugin_test.cc (wrong ABI version, missing
 # entry point); the unit tests load them, so they are built with the test executable.
@@ -29,5 +30,5 @@ endif()
 
 # The validation tests run a model with the example plugin.
 if(TARGET flexdyn_validation_tests)
-  add_dependencies(flexdyn_validation_tests flexdyn_quaternion_feedback)
+  add_dependencies(flexdyn_validation_tests flexdyn_quaternion_feedback flexdyn_thermal_lag)
 endif()

@@ -181,7 +181,7 @@ TEST(Environment, GravityGradientMatchesExactInverseSquareField) {
       double V;
       EvalEnvironment(*model, t, MakeState(*model, R_NB, p_NB, xi), &ws, &G, &V);
       const Environment& env = model->environment();
-      const dynamics::OrbitState orbit = dynamics::CalcCircularOrbit(env, t);
+      const dynamics::OrbitState orbit = dynamics::CalcReferenceOrbit(env, t);
       auto a = [&](const Vector3d& r) { return Vector3d(-env.mu * r / std::pow(r.norm(), 3)); };
       const FiniteElementSpec& fe = spec.bodies[0].flexible->fe;
       const VectorXd ref = SumPointForces(fe, R_NB, xi, [&](const Vector3d& rho, int i) {
@@ -245,39 +245,6 @@ TEST(Environment, GeneralizedForcesAreMinusThePotentialGradient) {
     EXPECT_LT(err_rot, 1e-6);
     EXPECT_LT(err_xi, 1e-6);
     EXPECT_LT(err_tr, kind == 0 ? 1e-9 : 1e-4);
-  }
-}
-
-TEST(Environment, LvlhTriadFollowsItsDefinition) {
-  Environment env;
-  env.central_body = true;
-  env.mu = 3.986004418e14;
-  env.orbit_radius = 7.0e6;
-  env.inclination = 1.2;
-  env.raan = -0.4;
-  env.arg_latitude0 = 0.9;
-  env.mean_motion = std::sqrt(env.mu / std::pow(env.orbit_radius, 3));
-  const double period = 2.0 * M_PI / env.mean_motion;
-  for (double t : {0.0, 700.0, 3000.0}) {
-    const dynamics::OrbitState o = dynamics::CalcCircularOrbit(env, t);
-    EXPECT_NEAR(o.r_N.norm(), env.orbit_radius, 1e-6);
-    // Circular-orbit speed sqrt(mu / r) and velocity perpendicular to r.
-    EXPECT_NEAR(o.v_N.norm(), std::sqrt(env.mu / env.orbit_radius), 1e-9);
-    EXPECT_NEAR(o.r_N.dot(o.v_N), 0.0, 1e-3);
-    EXPECT_LT((o.R_NL.transpose() * o.R_NL - Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-14);
-    EXPECT_NEAR(o.R_NL.determinant(), 1.0, 1e-14);
-    EXPECT_LT((o.R_NL.col(0) - o.v_N.normalized()).norm(), 1e-14);
-    EXPECT_LT((o.R_NL.col(2) + o.r_N.normalized()).norm(), 1e-14);
-    // y is the negative orbit normal; inclination is the angle between the normal and z_N.
-    EXPECT_NEAR(-o.R_NL.col(1).z(), std::cos(env.inclination), 1e-14);
-    // Velocity is the time derivative of the position (central difference).
-    const double h = 0.01;
-    const Vector3d dr =
-        (dynamics::CalcCircularOrbit(env, t + h).r_N - dynamics::CalcCircularOrbit(env, t - h).r_N) /
-        (2 * h);
-    EXPECT_LT((dr - o.v_N).norm(), 1e-6 * o.v_N.norm());
-    const dynamics::OrbitState later = dynamics::CalcCircularOrbit(env, t + period);
-    EXPECT_LT((later.r_N - o.r_N).norm(), 1e-6);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/dynamics/eclipse.h"
 #include "core/dynamics/state_derivative.h"
 #include "core/dynamics/surface_forces.h"
 #include "core/io/model_file.h"
@@ -48,6 +49,39 @@ TEST(SurfaceForces, PlateOffTheReferencePointPushesAndTurns) {
   EXPECT_NEAR(G.head<2>().norm() + G.tail<2>().norm(), 0.0, 1e-15);
 }
 
+TEST(SurfaceForces, SolarPressureScaledBySunlitFraction) {
+  // The plate of PlateOffTheReferencePointPushesAndTurns on a circular equatorial orbit with the
+  // sun along +x: at t = 0 the origin is sunward (full force 0.09, -0.045), half an orbit later
+  // in the umbra (no force), and in the penumbra the force is the sunlit fraction of the full one.
+  const std::string orbit = R"(environment:
+  central_body: {orbit: {type: circular, radius: 7000 km}}
+  solar_pressure: {sun_direction: [2, 0, 0], pressure: 0.01}
+)";
+  const auto model = CompileText(std::string(kBody) + orbit);
+  ASSERT_TRUE(model);
+  const Environment& env = model->environment();
+  EXPECT_EQ(env.shadow, Environment::Shadow::kConical);  // the default with a central body
+  const double n = env.mean_motion;
+  const double b = std::asin(env.body_radius / 7.0e6);
+  const double t_half = (M_PI - b) / n;  // the sun's centre on the Earth's limb
+  for (double t : {0.0, M_PI / n, t_half}) {
+    Workspace ws(*model);
+    Eigen::VectorXd ydot;
+    ASSERT_TRUE(CalcStateDerivative(*model, t, model->initial_state(), &ws, &ydot).ok);
+    // At the plate's point (0, 2, 0) of N: the fraction changes by ~1e-4 per metre there.
+    const double nu = CalcSunlitFractionAt(env, t, Eigen::Vector3d(0, 2, 0));
+    if (t == 0.0) {
+      EXPECT_EQ(nu, 1.0);
+    } else if (t == M_PI / n) {
+      EXPECT_EQ(nu, 0.0);
+    } else {
+      EXPECT_NEAR(nu, 0.5, 0.05);
+    }
+    EXPECT_NEAR(ws.bodies[0].G(2), 0.09 * nu, 1e-15) << "t = " << t;
+    EXPECT_NEAR(ws.bodies[0].G(3), -0.045 * nu, 1e-15) << "t = " << t;
+  }
+}
+
 TEST(SurfaceForces, DragOnPlateOffTheReferencePoint) {
   // The body moves at v = 5 m/s along +x through gas of density 0.01 (no orbit): the +x-facing
   // plate at r = (0, 2, 0) feels F = -rho C_D A v^2 / 2 x = -0.01 * 2.2 * 3 * 25 / 2 x = -0.825 x
@@ -67,8 +101,8 @@ TEST(SurfaceForces, DragOnPlateOffTheReferencePoint) {
 
 TEST(SurfaceForces, ExponentialAtmosphereOnTheReferenceOrbit) {
   const auto model = CompileText(std::string(kBody) + R"(environment:
-  central_body: {orbit: {type: circular, radius: 7000 km}}
-  atmosphere: {density: 1e-12 kg/m^3, reference_altitude: 500 km, scale_height: 60 km, body_radius: 6378137 m}
+  central_body: {radius: 6378137 m, orbit: {type: circular, radius: 7000 km}}
+  atmosphere: {density: 1e-12 kg/m^3, reference_altitude: 500 km, scale_height: 60 km}
 )");
   ASSERT_TRUE(model);
   const double h = 7000e3 - 6378137.0;

@@ -132,7 +132,14 @@ TEST(ModelFileEnvironment, ReadsSensorsLoadsAndEnvironmentInSI) {
 }
 
 TEST(ModelFileEnvironment, RoundTripThroughFormatModelText) {
-  for (const char* extra : {kSections, "environment:\n  uniform_gravity: [0, 0, -9.81]\n"}) {
+  const char* kKeplerian = R"(environment:
+  central_body:
+    radius: 6371 km
+    orbit: {type: keplerian, semi_major_axis: 8000 km, eccentricity: 0.2, inclination: 30 deg,
+            raan: 40 deg, arg_periapsis: 50 deg, true_anomaly: 60 deg}
+  solar_pressure: {sun_direction: [0, 1, 0], shadow: cylindrical, sun_distance: 1.5e11 m}
+)";
+  for (const char* extra : {kSections, "environment:\n  uniform_gravity: [0, 0, -9.81]\n", kKeplerian}) {
     Diagnostics diags;
     const ModelSpec spec = Read(std::string(kHeader) + extra, &diags);
     ASSERT_FALSE(diags.has_errors()) << diags.FormatAll();
@@ -183,6 +190,19 @@ TEST(ModelFileEnvironment, RoundTripThroughFormatModelText) {
       EXPECT_EQ(b.orbit.inclination, a.orbit.inclination);
       EXPECT_EQ(b.orbit.raan, a.orbit.raan);
       EXPECT_EQ(b.orbit.arg_latitude0, a.orbit.arg_latitude0);
+      EXPECT_EQ(b.radius, a.radius);
+      EXPECT_EQ(b.orbit.type, a.orbit.type);
+      EXPECT_EQ(b.orbit.semi_major_axis, a.orbit.semi_major_axis);
+      EXPECT_EQ(b.orbit.eccentricity, a.orbit.eccentricity);
+      EXPECT_EQ(b.orbit.arg_periapsis, a.orbit.arg_periapsis);
+      EXPECT_EQ(b.orbit.true_anomaly0, a.orbit.true_anomaly0);
+    }
+    ASSERT_EQ(back.environment.solar_pressure.has_value(),
+              spec.environment.solar_pressure.has_value());
+    if (spec.environment.solar_pressure) {
+      EXPECT_EQ(back.environment.solar_pressure->shadow, spec.environment.solar_pressure->shadow);
+      EXPECT_EQ(back.environment.solar_pressure->sun_distance,
+                spec.environment.solar_pressure->sun_distance);
     }
   }
 }
@@ -255,6 +275,23 @@ environment:
                    {10, "environment.central_body.orbit.type", "unknown value 'elliptic'", ""},
                    {10, "environment.central_body.orbit.radius", "radius must be positive", ""},
                    {8, "environment", "give either uniform_gravity or central_body", ""},
+               });
+  ExpectErrors(R"(environment:
+  central_body:
+    radius: -5 km
+    orbit: {type: keplerian, radius: 7000 km, semi_major_axis: 7000 km, eccentricity: 1.2}
+  solar_pressure: {sun_direction: [1, 0, 0], shadow: penumbral}
+  atmosphere: {density: 1e-12, body_radius: 6378 km}
+)",
+               {
+                   {3, "environment.central_body.radius", "radius must be positive", "6378.137 km"},
+                   {4, "environment.central_body.orbit.radius",
+                    "radius does not belong to a keplerian orbit", "semi_major_axis"},
+                   {4, "environment.central_body.orbit.eccentricity",
+                    "eccentricity must be in [0, 1)", "elliptic"},
+                   {5, "environment.solar_pressure.shadow", "unknown value 'penumbral'", ""},
+                   {6, "environment.atmosphere.body_radius", "moved to central_body.radius",
+                    "central_body"},
                });
 }
 

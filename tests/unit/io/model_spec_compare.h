@@ -141,6 +141,14 @@ class SpecDiff {
         Check(wc + ".rate", c.rate, d.rate);
         if (c.mode == CoordinateMode::kPrescribed || d.mode == CoordinateMode::kPrescribed)
           Function(wc + ".prescribed", c.prescribed, d.prescribed);
+        if (c.mode == CoordinateMode::kCommanded || d.mode == CoordinateMode::kCommanded) {
+          Check(wc + ".commanded.kind", c.commanded.kind, d.commanded.kind);
+          Check(wc + ".commanded.servo_time_constant", c.commanded.servo_time_constant,
+                d.commanded.servo_time_constant);
+          Check(wc + ".commanded.rate_limit", c.commanded.rate_limit, d.commanded.rate_limit);
+          Check(wc + ".commanded.acceleration_limit", c.commanded.acceleration_limit,
+                d.commanded.acceleration_limit);
+        }
         Check(wc + ".spring.present", c.spring.present, d.spring.present);
         Check(wc + ".spring.stiffness", c.spring.stiffness, d.spring.stiffness);
         Check(wc + ".spring.damping", c.spring.damping, d.spring.damping);
