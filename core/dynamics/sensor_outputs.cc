@@ -19,6 +19,8 @@ std::vector<std::string> SensorOutputColumns(const Model& model) {
   std::vector<std::string> cols;
   for (const Sensor& s : model.sensors()) {
     for (const char* c : kColumns) cols.push_back("sensor." + s.name + "." + c);
+    if (s.euler_output)
+      for (const char* c : {"theta1", "theta2", "theta3"}) cols.push_back("sensor." + s.name + "." + c);
     if (orbit)
       for (const char* c : {"lvlh_theta1", "lvlh_theta2", "lvlh_theta3", "lvlh_w_x", "lvlh_w_y",
                             "lvlh_w_z"})
@@ -44,7 +46,7 @@ void CalcSensorOutputs(const Model& model, double t, const Workspace& ws, Eigen:
     const Sensor& s = model.sensor(i);
     const BodyWork& bw = ws.bodies[s.point.body];
     kinematics::CalcSensorState(s.point, bw.R_NB, bw.p_NB_N, bw.xi, bw.U, &states[i]);
-    size += 13 + (has_orbit ? 6 : 0) + (s.relative_to >= 0 ? 8 : 0);
+    size += 13 + (s.euler_output ? 3 : 0) + (has_orbit ? 6 : 0) + (s.relative_to >= 0 ? 8 : 0);
   }
   out->resize(size);
   int c = 0;
@@ -58,9 +60,13 @@ void CalcSensorOutputs(const Model& model, double t, const Workspace& ws, Eigen:
     out->segment<4>(c + 6) << q.w(), q.x(), q.y(), q.z();
     out->segment<3>(c + 10) = st.w_NS_S;
     c += 13;
+    if (s.euler_output) {
+      out->segment<3>(c) = kinematics::CalcEulerAngles(s.sequence, st.R_NS);
+      c += 3;
+    }
     if (has_orbit) {
       const Eigen::Matrix3d R_LS = orbit.R_NL.transpose() * st.R_NS;
-      out->segment<3>(c) = kinematics::CalcEulerAngles(kinematics::EulerSequence::k123, R_LS);
+      out->segment<3>(c) = kinematics::CalcEulerAngles(s.sequence, R_LS);
       out->segment<3>(c + 3) = st.w_NS_S - st.R_NS.transpose() * orbit.w_NL_N;  // w_LS_S
       c += 6;
     }
@@ -74,7 +80,7 @@ void CalcSensorOutputs(const Model& model, double t, const Workspace& ws, Eigen:
       const Eigen::Matrix3d R_RS = ref.R_NS.transpose() * st.R_NS;
       out->segment<3>(c) = los;
       (*out)(c + 3) = range;
-      out->segment<3>(c + 4) = kinematics::CalcEulerAngles(kinematics::EulerSequence::k123, R_RS);
+      out->segment<3>(c + 4) = kinematics::CalcEulerAngles(s.sequence, R_RS);
       (*out)(c + 7) = std::atan2(s.boresight_R.cross(los).norm(), s.boresight_R.dot(los));
       c += 8;
     }

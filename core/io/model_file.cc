@@ -1067,18 +1067,7 @@ void ModelReader::ReadHinge(const Item& raw_item, size_t index, HingeSpec* hinge
                "list the body attached to the ground first");
     }
   }
-  if (const Item* s = f.Find("sequence")) {
-    if (r_.ExpectScalar(*s, "an Euler sequence such as \"123\"")) {
-      const std::optional<EulerSequence> seq = kinematics::ParseEulerSequence(s->node.Scalar());
-      if (seq) {
-        hinge->sequence = *seq;
-      } else {
-        r_.Error(*s, "unknown Euler sequence " + Quote(s->node.Scalar()),
-                 "use one of the 12 sequences of CR-144020 Table B-1: 123, 121, 131, 132, 231, "
-                 "232, 212, 213, 312, 313, 323, 321; letters such as xyz also work");
-      }
-    }
-  }
+  if (const Item* s = f.Find("sequence")) r_.Sequence(*s, &hinge->sequence);
   std::array<CoordinateSpec, 6> coordinates = hinge->coordinates;
   ExpandJointType(f, *hinge, &coordinates);
   if (const Item* coords = f.Find("coordinates")) {

@@ -158,9 +158,13 @@ void EnvironmentReader::ReadSensor(const Item& raw_item, SensorSpec* sensor) {
   Fields f;
   if (!MapEntries(item,
                   {"name", "body", "position", "misalignment", "modal_translation",
-                   "modal_rotation", "fe_node", "relative_to", "boresight"},
+                   "modal_rotation", "fe_node", "relative_to", "boresight", "euler_sequence"},
                   "a sensor", &f))
     return;
+  if (const Item* seq = Find(f, "euler_sequence")) {
+    kinematics::EulerSequence sequence;
+    if (Sequence(*seq, &sequence)) sensor->euler_sequence = sequence;
+  }
   if (const Item* ref = Find(f, "relative_to")) {
     if (ExpectScalar(*ref, "a sensor name")) {
       sensor->relative_to = ref->node.Scalar();
@@ -788,6 +792,9 @@ void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
         out << YAML::Key << "boresight" << YAML::Value;
         EmitVector(out, s.boresight_R);
       }
+      if (s.euler_sequence)
+        out << YAML::Key << "euler_sequence" << YAML::Value << YAML::DoubleQuoted
+            << kinematics::ToString(*s.euler_sequence);
       if (p.fe_node >= 0) {
         out << YAML::Key << "fe_node" << YAML::Value << p.fe_node;
       } else {

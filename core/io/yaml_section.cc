@@ -144,6 +144,20 @@ bool SectionReader::Choice(const Item& item, const std::vector<std::string>& cho
   return false;
 }
 
+bool SectionReader::Sequence(const Item& item, kinematics::EulerSequence* value) {
+  if (!ExpectScalar(item, "an Euler sequence such as \"123\"")) return false;
+  const std::optional<kinematics::EulerSequence> seq =
+      kinematics::ParseEulerSequence(item.node.Scalar());
+  if (seq) {
+    *value = *seq;
+    return true;
+  }
+  Error(item, "unknown Euler sequence " + Quote(item.node.Scalar()),
+        "use one of the 12 sequences of CR-144020 Table B-1: 123, 121, 131, 132, 231, 232, 212, "
+        "213, 312, 313, 323, 321; letters such as xyz also work");
+  return false;
+}
+
 bool SectionReader::Name(const Item& item, const std::string& what, std::string* value) {
   if (!ExpectScalar(item, "a name")) return false;
   *value = item.node.Scalar();

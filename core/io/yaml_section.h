@@ -8,10 +8,12 @@
 #include <Eigen/Core>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/io/units.h"
+#include "core/kinematics/rotation.h"
 #include "core/model/diagnostics.h"
 #include "core/model/time_function_spec.h"
 
@@ -78,6 +80,8 @@ class SectionReader {
   bool Boolean(const Item& item, bool* value);
   /// One of `choices`; "did you mean" for a typo.
   bool Choice(const Item& item, const std::vector<std::string>& choices, std::string* value);
+  /// One of the 12 Euler sequences of CR-144020 Table B-1 ("123", "xyz", ...).
+  bool Sequence(const Item& item, kinematics::EulerSequence* value);
   bool Name(const Item& item, const std::string& what, std::string* value);
   /// {file: path}: a side file of plain SI numbers (core/io/matrix_file.h). *origin = " 'path'".
   bool SideFile(const Item& item, Eigen::MatrixXd* value, std::string* origin);

@@ -51,6 +51,8 @@ void CompileEnvironment(const ModelSpec& spec, Model* model, Diagnostics* diags)
     }
     Sensor sensor;
     sensor.name = ss.name;
+    sensor.euler_output = ss.euler_sequence.has_value();
+    if (ss.euler_sequence) sensor.sequence = *ss.euler_sequence;
     CompileBodyPoint(spec, M, it->second, ss.point, field, &sensor.point, diags);
     sensor_index[ss.name] = static_cast<int>(M.sensors_.size());
     M.sensors_.push_back(sensor);

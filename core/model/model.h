@@ -105,6 +105,8 @@ struct Sensor {
   HingePoint point;
   int relative_to = -1;  ///< reference sensor for relative outputs, or -1
   Eigen::Vector3d boresight_R = Eigen::Vector3d::UnitZ();  ///< unit, along the reference triad
+  bool euler_output = false;  ///< theta1..3 of R_NS in `sequence` among the outputs
+  kinematics::EulerSequence sequence = kinematics::EulerSequence::k123;  ///< of all angle outputs
 };
 
 /// A force and torque at a sensor point, CR-144020 eq. II-74 (core/dynamics/applied_forces.h).

@@ -165,6 +165,9 @@ struct SensorSpec {
   /// pointing error of R's boresight as seen from R (docs/model-format.md "sensors").
   std::string relative_to;
   Eigen::Vector3d boresight_R = Eigen::Vector3d::UnitZ();  ///< boresight along R's triad (any length)
+  /// Adds the inertial Euler angles theta1..3 of R_NS in this sequence, which the LVLH and
+  /// relative angles then use too (default for those: 123).
+  std::optional<kinematics::EulerSequence> euler_sequence;
   SourceLoc loc;
 };
 

@@ -199,6 +199,28 @@ TEST(ControlSystem, StrictlyProperTransferFunctionMatchesLsim) {
   CheckTransferFunction({0, 2, 3}, {1, 0.8, 4});
 }
 
+// Reference: the analytic step response of (2 s + 3)/(s^2 + 0.8 s + 4) by partial fractions,
+// y = 3/4 + exp(-0.4 t) (A cos wd t + B sin wd t), wd = sqrt(4 - 0.16), y(0) = 0 gives A = -3/4
+// and y'(0+) = 2 (the leading numerator coefficient) gives B = (2 + 0.4 A)/wd.
+TEST(ControlSystem, TransferFunctionStepMatchesPartialFractions) {
+  Loop loop;
+  loop.cs = Build("controllers:\n  - name: c\n    blocks:\n"
+                  "      - {name: u, type: function, function: {type: step, time: 0, after: 1}}\n"
+                  "      - {name: g, type: transfer_function, input: u, numerator: [2, 3], "
+                  "denominator: [1, 0.8, 4]}\n    outputs: {y: g}\n",
+                  {}, {"y"});
+  ASSERT_TRUE(loop.cs);
+  loop.signals = [](double, const VectorXd&) { return VectorXd(); };
+  loop.Init(VectorXd());
+  const double wd = std::sqrt(4.0 - 0.16), A = -0.75, B = (2.0 + 0.4 * A) / wd;
+  for (double t : {0.3, 1.0, 2.5, 6.0}) {
+    loop.RunTo(t, 1e-3);
+    EXPECT_NEAR(loop.Commands()(0),
+                0.75 + std::exp(-0.4 * t) * (A * std::cos(wd * t) + B * std::sin(wd * t)), 1e-9)
+        << "t = " << t;
+  }
+}
+
 TEST(ControlSystem, ProperTransferFunctionMatchesLsim) {
   CheckTransferFunction({1, 0, 1}, {1, 2, 5});
 }

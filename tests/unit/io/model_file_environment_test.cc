@@ -132,7 +132,9 @@ TEST(ModelFileEnvironment, ReadsSensorsLoadsAndEnvironmentInSI) {
 }
 
 TEST(ModelFileEnvironment, RoundTripThroughFormatModelText) {
-  const char* kKeplerian = R"(environment:
+  const char* kKeplerian = R"(sensors:
+  - {name: st, body: hub, euler_sequence: "321"}
+environment:
   central_body:
     radius: 6371 km
     orbit: {type: keplerian, semi_major_axis: 8000 km, eccentricity: 0.2, inclination: 30 deg,
@@ -160,6 +162,7 @@ TEST(ModelFileEnvironment, RoundTripThroughFormatModelText) {
       EXPECT_EQ(b.fe_node, a.fe_node);
       EXPECT_EQ(back.sensors[i].relative_to, spec.sensors[i].relative_to);
       EXPECT_EQ(back.sensors[i].boresight_R, spec.sensors[i].boresight_R);
+      EXPECT_EQ(back.sensors[i].euler_sequence, spec.sensors[i].euler_sequence);
     }
     ASSERT_EQ(back.loads.size(), spec.loads.size());
     for (size_t i = 0; i < spec.loads.size(); ++i) {
