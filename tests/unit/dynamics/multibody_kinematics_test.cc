@@ -29,6 +29,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <functional>
 #include <random>
@@ -36,8 +37,10 @@
 
 #include "core/dynamics/beam_fe.h"
 #include "core/dynamics/workspace.h"
+#include "core/io/model_file.h"
 #include "core/kinematics/hinge_kinematics.h"
 #include "core/model/model.h"
+#include "test_paths.h"
 
 namespace flexdyn::dynamics {
 namespace {
@@ -567,6 +570,64 @@ TEST(MultibodyKinematicsTest, VelocityRecursionMatchesDifferencedPositions) {
   }
   std::printf("[worst] (c) U vs FD of body poses along q_dot: w_NB_B %.2e, v_NB_B %.2e, xi_dot "
               "%.2e (R^T dR/dt symmetric part %.2e)\n", worst_w, worst_v, worst_xi, worst_skew);
+}
+
+}  // namespace
+}  // namespace flexdyn::dynamics
+
+namespace flexdyn::dynamics {
+namespace {
+
+// SolveDependentSpeeds on the planar four-bar of samples/four_bar.yaml (crank a = 1, coupler
+// b = 3, rocker c = 2, ground d = 3 m). Reference: the time derivative of the loop equation
+// a e^{i th2} + b e^{i th3} - c e^{i th4} - d = 0 with the absolute link angles read from the body
+// rotations, i (a w2 e^{i th2} + b w3 e^{i th3} - c w4 e^{i th4}) = 0 (Uicker, Pennock & Shigley,
+// Theory of Machines and Mechanisms, ch. 3), and the ground pivot's relative rate w4.
+TEST(MultibodyKinematicsTest, DependentSpeedsCloseTheFourBarLoop) {
+  Diagnostics diags;
+  const std::shared_ptr<const Model> model =
+      Compile(io::ReadModelFile(test::SourcePath("samples/four_bar.yaml"), &diags), CompileOptions{},
+              &diags);
+  ASSERT_TRUE(model) << diags.FormatAll();
+  ASSERT_TRUE(model->has_loops());
+  ASSERT_EQ(model->num_independent_speeds(), 1);
+  const Eigen::VectorXd y = model->initial_state();
+  Workspace ws(*model);
+  UpdatePositions(*model, 0.0, y.head(model->num_positions()), &ws);
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> rate(-2.0, 2.0);
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(model->num_speeds());
+    const int independent = model->independent_speeds()[0];
+    u(independent) = rate(gen);
+    for (int d : model->dependent_speeds()) u(d) = rate(gen);  // garbage to be overwritten
+    const double residual = SolveDependentSpeeds(*model, 0.0, &u, &ws);
+    EXPECT_LT(residual, 1e-12);
+    EXPECT_LT(CalcLoopVelocityResidual(*model, false, &ws).norm(), 1e-12);
+    // Absolute angles and rates of crank, coupler, rocker (bodies 0, 1, 2) about z.
+    double th[3], w[3];
+    for (int j = 0; j < 3; ++j) {
+      const Matrix3d& R = ws.bodies[j].R_NB;
+      th[j] = std::atan2(R(1, 0), R(0, 0));
+      w[j] = ws.bodies[j].U(2);  // w_NB along B: z of B is z of N (planar)
+    }
+    const std::complex<double> I(0.0, 1.0);
+    const std::complex<double> loop_rate = I * (1.0 * w[0] * std::exp(I * th[0]) +
+                                                3.0 * w[1] * std::exp(I * th[1]) -
+                                                2.0 * w[2] * std::exp(I * th[2]));
+    EXPECT_LT(std::abs(loop_rate), 1e-12) << "trial " << trial;
+    // The independent speed is kept; the loop's relative rates are the differences of w.
+    const auto& names = model->speed_names();
+    auto speed = [&](const std::string& name) {
+      const auto it = std::find(names.begin(), names.end(), name);
+      EXPECT_NE(it, names.end()) << name;
+      return u(static_cast<int>(it - names.begin()));
+    };
+    EXPECT_NEAR(speed("hinge.crank_pivot.theta3_dot"), w[0], 1e-14);
+    EXPECT_NEAR(speed("hinge.crank_coupler.theta3_dot"), w[1] - w[0], 1e-12);
+    EXPECT_NEAR(speed("hinge.coupler_rocker.theta3_dot"), w[2] - w[1], 1e-12);
+    EXPECT_GT(std::abs(w[2]), 1e-3 * std::abs(w[0]));  // the rocker does move
+  }
 }
 
 }  // namespace
