@@ -53,6 +53,38 @@ bool FactorBody(ArticulatedBody* body) {
   return true;
 }
 
+// D = L_D L_D^T as Cholesky6::Compute, for a D whose free rows and columns are those of I
+// (EliminateChildSide): their columns of L_D are unit columns, set directly instead of paying
+// a sqrt and a division each. The constrained columns see only exact zeros from them, so the
+// factor is the same to the bit.
+bool FactorHingeMatrix(const Mat6& D, const Hinge& hinge, ConstraintSolver::Cholesky6* llt) {
+  bool free[6] = {false, false, false, false, false, false};
+  for (int c : hinge.free_coords) free[c] = true;
+  Mat6& L = llt->L;
+#pragma GCC unroll 6
+  for (int j = 0; j < 6; ++j) {
+    if (free[j]) {
+      L.col(j).setZero();
+      L(j, j) = 1.0;
+      continue;
+    }
+    double d = D(j, j);
+#pragma GCC unroll 6
+    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+    if (!(d > 0.0)) return false;
+    const double inv_l_jj = 1.0 / std::sqrt(d);
+    L(j, j) = d * inv_l_jj;
+#pragma GCC unroll 6
+    for (int i = j + 1; i < 6; ++i) {
+      double x = D(i, j);
+#pragma GCC unroll 6
+      for (int k = 0; k < j; ++k) x -= L(i, k) * L(j, k);
+      L(i, j) = x * inv_l_jj;
+    }
+  }
+  return true;
+}
+
 // Child side of hinge `th`: Z = L^-1 B^T, D = Z^T Z, s = L_D^-1 (rhs - Z^T L^-1 G), with B the
 // constrained rows of b (6 x n). False if D is not positive definite; else widens the range of
 // D's pivots on constrained rows.
@@ -63,7 +95,6 @@ bool EliminateChildSide(const ArticulatedBody& child, const Eigen::MatrixXd& b,
   const int n = static_cast<int>(child.M.rows());
   Eigen::Map<Eigen::Matrix<double, kN, 6>> Z(th->Z.data(), n, 6);
   const auto L = Factor<kN>(child).matrixL();
-  Z.setZero();
   Vec6 r = Vec6::Zero();
   for (size_t i = 0; i < hinge.constrained_coords.size(); ++i) {
     const int c = hinge.constrained_coords[i];
@@ -71,12 +102,16 @@ bool EliminateChildSide(const ArticulatedBody& child, const Eigen::MatrixXd& b,
     L.solveInPlace(Z.col(c));
     r(c) = rhs[i];
   }
-  Mat6 D;  // lower triangle only: Cholesky6 reads no more
-  for (int j = 0; j < 6; ++j)
-    for (int i = j; i < 6; ++i) D(i, j) = Z.col(i).dot(Z.col(j));
-  for (int c : hinge.free_coords) D(c, c) = 1.0;
+  for (int c : hinge.free_coords) Z.col(c).setZero();
+  // Lower triangle only (Cholesky6 reads no more). Only the constrained pairs need products:
+  // the free columns of Z are zero, so their rows of D are those of I (the dots would be 0).
+  Mat6 D = Mat6::Identity();
+  const std::vector<int>& cc = hinge.constrained_coords;  // ascending
+  for (size_t jj = 0; jj < cc.size(); ++jj)
+    for (size_t ii = jj; ii < cc.size(); ++ii)
+      D(cc[ii], cc[jj]) = Z.col(cc[ii]).dot(Z.col(cc[jj]));
   r.noalias() -= Z.transpose() * Eigen::Map<const Vec<kN>>(child.G.data(), n);
-  if (!th->D_llt.Compute(D)) return false;
+  if (!FactorHingeMatrix(D, hinge, &th->D_llt)) return false;
   th->s = r;
   th->D_llt.matrixL().solveInPlace(th->s);
   for (int c : hinge.constrained_coords) {

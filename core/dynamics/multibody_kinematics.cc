@@ -1,6 +1,7 @@
 #include "core/dynamics/multibody_kinematics.h"
 
 #include <Eigen/QR>
+#include <array>
 #include <cmath>
 
 #include "core/kinematics/rotation.h"
@@ -78,6 +79,28 @@ void BodyFromPoint(const Eigen::Matrix3d& R_BP, const Eigen::Vector3d& rho,
   body->U.head<3>() = w_B;
   body->U.segment<3>(3) = v_B;
   body->U.tail(body->xi_dot.size()) = body->xi_dot;
+}
+
+// w_PQ_Q = [pi] theta_dot (B-12), as CalcPi forms [pi] but without sincos of zero angles
+// (cos 0 = 1, sin 0 = 0 exactly: the same matrix). Locked angles are usually zero; sincos was
+// ~8 % of a rigid-chain evaluation.
+Eigen::Vector3d CalcEulerAngularVelocity(kinematics::EulerSequence sequence,
+                                         const Eigen::Vector3d& theta,
+                                         const Eigen::Vector3d& theta_dot) {
+  const std::array<int, 3> a = kinematics::SequenceAxes(sequence);
+  const Eigen::Matrix3d R3 = theta(2) == 0.0
+                                 ? Eigen::Matrix3d::Identity()
+                                 : kinematics::ElementaryRotation<double>(a[2], theta(2));
+  Eigen::Matrix3d pi;
+  if (theta(1) == 0.0) {
+    pi.col(0) = R3.row(a[0]).transpose();
+  } else {
+    const Eigen::Matrix3d R2 = kinematics::ElementaryRotation<double>(a[1], theta(1));
+    pi.col(0) = (R2 * R3).transpose().col(a[0]);
+  }
+  pi.col(1) = R3.transpose().col(a[1]);
+  pi.col(2) = Eigen::Vector3d::Unit(a[2]);
+  return pi * theta_dot;
 }
 
 BodyWork* BodyOf(int index, Workspace* ws) {
@@ -203,9 +226,8 @@ void UpdateVelocities(const Model& model, double t, const Eigen::VectorXd& u, bo
     hw.rates.delta_dot = hw.beta_dot.tail<3>();
     const Eigen::Vector3d w_PQ_Q =
         hinge.quaternion ? hw.rates.rot
-                         : Eigen::Vector3d(kinematics::CalcPi<double>(hinge.sequence,
-                                                                      hw.coords.theta) *
-                                           hw.rates.rot);
+                         : CalcEulerAngularVelocity(hinge.sequence, hw.coords.theta,
+                                                    hw.rates.rot);
     const Eigen::Vector3d& delta = hw.coords.delta;
     const Eigen::Matrix3d& R_PQ = hw.R_PQ;
     if (hinge.p_is_parent) {

@@ -106,6 +106,36 @@ RatedPoint PointPoseRated(const HingePoint& point, const Eigen::VectorXd& xi,
   return out;
 }
 
+// ElementaryRotation with a shortcut for a zero angle (a locked coordinate at its usual initial
+// value): cos 0 = 1 and sin 0 = 0 exactly, so the result is the same I, without the sincos call
+// that profiling showed at ~8 % of a rigid-chain evaluation (two of a revolute's three angles).
+struct Elementary {
+  Eigen::Matrix3d R;
+  bool identity;
+};
+Elementary ElementaryRotationOrIdentity(int axis, double angle) {
+  if (angle == 0.0) return {Eigen::Matrix3d::Identity(), true};
+  return {ElementaryRotation<double>(axis, angle), false};
+}
+
+// R1 R2 R3 as CalcRotationMatrix forms it ((R1 R2) R3), skipping the products with exact
+// identities, which do not change a bit of the result.
+Eigen::Matrix3d Product3(const Elementary& E1, const Elementary& E2, const Elementary& E3) {
+  Eigen::Matrix3d R12;
+  if (E1.identity) {
+    R12 = E2.R;
+  } else if (E2.identity) {
+    R12 = E1.R;
+  } else {
+    R12.noalias() = E1.R * E2.R;
+  }
+  if (E3.identity) return R12;
+  if (E1.identity && E2.identity) return E3.R;
+  Eigen::Matrix3d R;
+  R.noalias() = R12 * E3.R;
+  return R;
+}
+
 // Rate of the elementary rotation E = ElementaryRotation(axis, angle) for angle rate `rate`,
 // formed from E's own entries: dE/dangle is E with (c, s) replaced by (-s, c), axis row/column 0.
 Rated3 ElementaryRotationRated(int axis, const Eigen::Matrix3d& E, double rate) {
@@ -139,12 +169,18 @@ void HingeRotationAndRateMap(const Hinge& hinge, const HingeCoordinates& coords,
   }
   const std::array<int, 3> a = SequenceAxes(hinge.sequence);
   const Eigen::Vector3d& theta = coords.theta;
-  const Eigen::Matrix3d R1 = ElementaryRotation<double>(a[0], theta(0));
-  const Eigen::Matrix3d R2 = ElementaryRotation<double>(a[1], theta(1));
-  const Eigen::Matrix3d R3 = ElementaryRotation<double>(a[2], theta(2));
-  *R_PQ = Constant(R1 * R2 * R3);
+  const Elementary rot1 = ElementaryRotationOrIdentity(a[0], theta(0));
+  const Elementary rot2 = ElementaryRotationOrIdentity(a[1], theta(1));
+  const Elementary rot3 = ElementaryRotationOrIdentity(a[2], theta(2));
+  const Eigen::Matrix3d& R2 = rot2.R;
+  const Eigen::Matrix3d& R3 = rot3.R;
+  *R_PQ = Constant(Product3(rot1, rot2, rot3));
   Eigen::Matrix3d pi;
-  pi.col(0) = (R2.row(a[0]) * R3).transpose();
+  if (rot2.identity) {  // e_a1^T R3 exactly
+    pi.col(0) = R3.row(a[0]).transpose();
+  } else {
+    pi.col(0) = (R2.row(a[0]) * R3).transpose();
+  }
   pi.col(1) = R3.row(a[1]).transpose();
   pi.col(2) = Eigen::Vector3d::Unit(a[2]);
   *M = Constant(pi.inverse());
@@ -251,7 +287,11 @@ void Coefficients(const Hinge& hinge, const HingeCoordinates& coords, const Hing
 
 Eigen::Matrix3d CalcHingeRotation(const Hinge& hinge, const HingeCoordinates& coords) {
   if (hinge.quaternion) return coords.q_PQ.normalized().toRotationMatrix();
-  return CalcRotationMatrix<double>(hinge.sequence, coords.theta);
+  // = CalcRotationMatrix<double>(hinge.sequence, coords.theta), without sincos of zero angles.
+  const std::array<int, 3> a = SequenceAxes(hinge.sequence);
+  return Product3(ElementaryRotationOrIdentity(a[0], coords.theta(0)),
+                  ElementaryRotationOrIdentity(a[1], coords.theta(1)),
+                  ElementaryRotationOrIdentity(a[2], coords.theta(2)));
 }
 
 void CalcPointPose(const HingePoint& point, const Eigen::VectorXd& xi, Eigen::Matrix3d* R_BP,

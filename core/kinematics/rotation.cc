@@ -7,22 +7,15 @@
 namespace flexdyn::kinematics {
 
 std::array<int, 3> SequenceAxes(EulerSequence sequence) {
-  // CR-144020 Table B-1.
-  switch (sequence) {
-    case EulerSequence::k123: return {0, 1, 2};
-    case EulerSequence::k121: return {0, 1, 0};
-    case EulerSequence::k131: return {0, 2, 0};
-    case EulerSequence::k132: return {0, 2, 1};
-    case EulerSequence::k231: return {1, 2, 0};
-    case EulerSequence::k232: return {1, 2, 1};
-    case EulerSequence::k212: return {1, 0, 1};
-    case EulerSequence::k213: return {1, 0, 2};
-    case EulerSequence::k312: return {2, 0, 1};
-    case EulerSequence::k313: return {2, 0, 2};
-    case EulerSequence::k323: return {2, 1, 2};
-    case EulerSequence::k321: return {2, 1, 0};
-  }
-  return {0, 1, 2};
+  // CR-144020 Table B-1, indexed by the type number. A table rather than a switch: called a few
+  // times per hinge per evaluation, the switch showed at ~3 % of a rigid-chain evaluation.
+  static constexpr std::array<std::array<int, 3>, 13> kAxes = {{
+      {0, 1, 2},                                      // (no type 0)
+      {0, 1, 2}, {0, 1, 0}, {0, 2, 0}, {0, 2, 1},     // 123 121 131 132
+      {1, 2, 0}, {1, 2, 1}, {1, 0, 1}, {1, 0, 2},     // 231 232 212 213
+      {2, 0, 1}, {2, 0, 2}, {2, 1, 2}, {2, 1, 0}}};   // 312 313 323 321
+  const int type = static_cast<int>(sequence);
+  return type >= 1 && type <= 12 ? kAxes[type] : kAxes[0];
 }
 
 bool IsSymmetricSequence(EulerSequence sequence) {
@@ -53,6 +46,8 @@ std::string ToString(EulerSequence sequence) {
 }
 
 double SingularityMeasure(EulerSequence sequence, double theta2) {
+  // Exact values at a zero angle (the usual locked one) without the sin/cos call.
+  if (theta2 == 0.0) return IsSymmetricSequence(sequence) ? 0.0 : 1.0;
   return IsSymmetricSequence(sequence) ? std::abs(std::sin(theta2)) : std::abs(std::cos(theta2));
 }
 
