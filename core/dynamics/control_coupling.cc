@@ -7,7 +7,7 @@ namespace flexdyn::dynamics {
 
 void CalcControlSignals(const Model& model, double t, const Eigen::VectorXd& y, Workspace* ws) {
   Eigen::VectorXd sensors;
-  CalcSensorOutputs(model, t, *ws, &sensors);
+  CalcSensorOutputs(model, t, *ws, &sensors, &model.control_sensors_read());
   Eigen::VectorXd& s = ws->control_signals;
   const int num_commanded = static_cast<int>(model.commanded_coordinates().size());
   s.resize(sensors.size() + 2 * model.num_wheels() + 2 * num_commanded);

@@ -35,23 +35,39 @@ std::vector<std::string> SensorOutputColumns(const Model& model) {
   return cols;
 }
 
-void CalcSensorOutputs(const Model& model, double t, const Workspace& ws, Eigen::VectorXd* out) {
+void CalcSensorOutputs(const Model& model, double t, const Workspace& ws, Eigen::VectorXd* out,
+                       const std::vector<bool>* wanted) {
   const bool has_orbit = model.environment().central_body;
   const bool has_shadow = has_orbit && model.environment().shadow != Environment::Shadow::kNone;
   OrbitState orbit;
   if (has_orbit) orbit = CalcReferenceOrbit(model.environment(), t);
   std::vector<kinematics::SensorState> states(model.num_sensors());
   int size = (has_orbit ? 3 : 0) + (has_shadow ? 1 : 0);
+  // Sensors whose state is needed: the wanted ones and the references of wanted relative ones.
+  std::vector<bool> needed(model.num_sensors(), wanted == nullptr);
+  for (int i = 0; i < model.num_sensors() && wanted != nullptr; ++i) {
+    if (!(*wanted)[i]) continue;
+    needed[i] = true;
+    if (model.sensor(i).relative_to >= 0) needed[model.sensor(i).relative_to] = true;
+  }
+  std::vector<int> width(model.num_sensors());
   for (int i = 0; i < model.num_sensors(); ++i) {
     const Sensor& s = model.sensor(i);
-    const BodyWork& bw = ws.bodies[s.point.body];
-    kinematics::CalcSensorState(s.point, bw.R_NB, bw.p_NB_N, bw.xi, bw.U, &states[i]);
-    size += 13 + (s.euler_output ? 3 : 0) + (has_orbit ? 6 : 0) + (s.relative_to >= 0 ? 8 : 0);
+    if (needed[i]) {
+      const BodyWork& bw = ws.bodies[s.point.body];
+      kinematics::CalcSensorState(s.point, bw.R_NB, bw.p_NB_N, bw.xi, bw.U, &states[i]);
+    }
+    width[i] = 13 + (s.euler_output ? 3 : 0) + (has_orbit ? 6 : 0) + (s.relative_to >= 0 ? 8 : 0);
+    size += width[i];
   }
-  out->resize(size);
+  out->setZero(size);
   int c = 0;
   for (int i = 0; i < model.num_sensors(); ++i) {
     const Sensor& s = model.sensor(i);
+    if (wanted != nullptr && !(*wanted)[i]) {
+      c += width[i];
+      continue;
+    }
     const kinematics::SensorState& st = states[i];
     out->segment<3>(c) = st.p_NS_N;
     out->segment<3>(c + 3) = st.v_NS_N;

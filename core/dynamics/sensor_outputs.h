@@ -29,7 +29,10 @@ namespace flexdyn::dynamics {
 std::vector<std::string> SensorOutputColumns(const Model& model);
 
 /// Values of SensorOutputColumns(model) at time t from the positions and velocities in ws
-/// (after CalcStateDerivative at t). *out is resized to the number of columns.
-void CalcSensorOutputs(const Model& model, double t, const Workspace& ws, Eigen::VectorXd* out);
+/// (after CalcStateDerivative at t). *out is resized to the number of columns. With `wanted`
+/// (one flag per sensor) only those sensors' columns are computed, the others are 0 (the
+/// controllers' per-evaluation call: Model::control_sensors_read()).
+void CalcSensorOutputs(const Model& model, double t, const Workspace& ws, Eigen::VectorXd* out,
+                       const std::vector<bool>* wanted = nullptr);
 
 }  // namespace flexdyn::dynamics

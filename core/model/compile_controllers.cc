@@ -114,6 +114,16 @@ void CompileControllers(const ModelSpec& spec, Model* model, Diagnostics* diags)
     M.control_ = control::ControlSystem::Compile(spec.controllers, M.control_signal_names_,
                                                  M.control_command_names_, diags);
   }
+  // Which sensors' columns the controllers read (control_sensors_read()): sensor outputs come
+  // first among the signals, each sensor's columns together, in SensorOutputColumns order.
+  M.control_sensors_read_.assign(M.sensors_.size(), false);
+  if (M.control_ != nullptr) {
+    for (int used : M.control_->used_signals()) {
+      const std::string& name = M.control_signal_names_[used];
+      for (size_t i = 0; i < M.sensors_.size(); ++i)
+        if (name.rfind("sensor." + M.sensors_[i].name + ".", 0) == 0) M.control_sensors_read_[i] = true;
+    }
+  }
   WarnAboutIdleLoads(spec, M, diags);
   WarnAboutUndrivenCoordinates(spec, M, diags);
   WarnAboutUndrivenThermal(spec, M, diags);

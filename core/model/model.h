@@ -256,6 +256,9 @@ class Model {
   /// the model's own time functions), then hinge.<h>.<coord>.rate (or .acceleration) of the
   /// commanded coordinates.
   const std::vector<std::string>& control_command_names() const { return control_command_names_; }
+  /// Per sensor: does a controller read any of its signals (the sensor outputs computed at every
+  /// right-hand side; all false without controllers).
+  const std::vector<bool>& control_sensors_read() const { return control_sensors_read_; }
   /// Indices into wheels() of the wheels on body b.
   const std::vector<int>& wheels_on_body(int b) const { return wheels_on_body_.at(b); }
 
@@ -288,6 +291,7 @@ class Model {
   std::vector<CommandedCoordinateRef> commanded_coordinates_;
   std::shared_ptr<const control::ControlSystem> control_;
   std::vector<std::string> control_signal_names_, control_command_names_;
+  std::vector<bool> control_sensors_read_;
 };
 
 /// Compiles spec.sensors, spec.loads and spec.environment into *model (whose bodies are already

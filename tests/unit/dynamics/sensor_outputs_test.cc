@@ -65,5 +65,48 @@ sensors:
   }
 }
 
+// Only the sensors a controller reads are computed at every right-hand side: their columns equal
+// the full computation (a relative sensor's reference is evaluated for it), the others are 0.
+TEST(SensorOutputs, WantedSensorsOnly) {
+  Diagnostics diags;
+  const auto model = test::CompileModelText(R"(flexdyn_model: 1
+name: wanted
+bodies:
+  - {name: b, mass: 1, inertia: {xx: 1, yy: 2, zz: 3}}
+hinges:
+  - name: h
+    p: {body: inertial}
+    q: {body: b}
+    type: free
+    coordinates: {theta1: {initial: 0.4, rate: 0.1}, theta2: {initial: -0.3, rate: 0.2}, x: {rate: 1}}
+sensors:
+  - {name: ref, body: b, position: [1, 0, 0]}
+  - {name: tip, body: b, position: [0, 2, 0], relative_to: ref}
+  - {name: idle, body: b, position: [0, 0, 3]}
+loads:
+  - {name: jet, sensor: ref}
+controllers:
+  - name: c
+    blocks:
+      - {name: g, type: gain, gain: 2, input: sensor.tip.range}
+    outputs: {load.jet.force_x: g}
+)", &diags);
+  ASSERT_TRUE(model) << diags.FormatAll();
+  EXPECT_EQ(model->control_sensors_read(), (std::vector<bool>{false, true, false}));
+  Workspace ws(*model);
+  Eigen::VectorXd ydot, all, some;
+  ASSERT_TRUE(CalcStateDerivative(*model, 0.0, model->initial_state(), &ws, &ydot).ok);
+  CalcSensorOutputs(*model, 0.0, ws, &all);
+  CalcSensorOutputs(*model, 0.0, ws, &some, &model->control_sensors_read());
+  const std::vector<std::string> cols = SensorOutputColumns(*model);
+  ASSERT_EQ(some.size(), all.size());
+  for (size_t k = 0; k < cols.size(); ++k) {
+    const bool tip = cols[k].rfind("sensor.tip.", 0) == 0;
+    EXPECT_EQ(some(k), tip ? all(k) : 0.0) << cols[k];
+  }
+  EXPECT_NEAR(all(std::find(cols.begin(), cols.end(), "sensor.tip.range") - cols.begin()),
+              std::sqrt(5.0), 1e-14);  // |(0, 2, 0) - (1, 0, 0)| on one rigid body
+}
+
 }  // namespace
 }  // namespace flexdyn::dynamics
