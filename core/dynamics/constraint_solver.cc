@@ -60,29 +60,7 @@ bool FactorBody(ArticulatedBody* body) {
 bool FactorHingeMatrix(const Mat6& D, const Hinge& hinge, ConstraintSolver::Cholesky6* llt) {
   bool free[6] = {false, false, false, false, false, false};
   for (int c : hinge.free_coords) free[c] = true;
-  Mat6& L = llt->L;
-#pragma GCC unroll 6
-  for (int j = 0; j < 6; ++j) {
-    if (free[j]) {
-      L.col(j).setZero();
-      L(j, j) = 1.0;
-      continue;
-    }
-    double d = D(j, j);
-#pragma GCC unroll 6
-    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
-    if (!(d > 0.0)) return false;
-    const double inv_l_jj = 1.0 / std::sqrt(d);
-    L(j, j) = d * inv_l_jj;
-#pragma GCC unroll 6
-    for (int i = j + 1; i < 6; ++i) {
-      double x = D(i, j);
-#pragma GCC unroll 6
-      for (int k = 0; k < j; ++k) x -= L(i, k) * L(j, k);
-      L(i, j) = x * inv_l_jj;
-    }
-  }
-  return true;
+  return llt->Compute(D, free);
 }
 
 // Child side of hinge `th`: Z = L^-1 B^T, D = Z^T Z, s = L_D^-1 (rhs - Z^T L^-1 G), with B the
@@ -167,9 +145,15 @@ bool IsRigid(const Eigen::MatrixXd& M) { return M.rows() == 6; }
 
 }  // namespace
 
-bool ConstraintSolver::Cholesky6::Compute(const Eigen::Matrix<double, 6, 6>& A) {
+bool ConstraintSolver::Cholesky6::Compute(const Eigen::Matrix<double, 6, 6>& A,
+                                           const bool* unit_rows) {
 #pragma GCC unroll 6
   for (int j = 0; j < 6; ++j) {
+    if (unit_rows != nullptr && unit_rows[j]) {  // row and column j of A are those of I
+      L.col(j).setZero();
+      L(j, j) = 1.0;
+      continue;
+    }
     double d = A(j, j);
 #pragma GCC unroll 6
     for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);

@@ -40,7 +40,9 @@ class ConstraintSolver {
   /// elimination factors two per body. Solves use Eigen's (unrolled) triangular views.
   struct Cholesky6 {
     Eigen::Matrix<double, 6, 6> L = Eigen::Matrix<double, 6, 6>::Zero();  ///< lower triangular
-    bool Compute(const Eigen::Matrix<double, 6, 6>& A);  ///< false if not positive definite
+    /// False if not positive definite. `unit_rows` (6 flags, optional): rows whose row and
+    /// column of A are those of I (free hinge coordinates) get a unit column without a sqrt.
+    bool Compute(const Eigen::Matrix<double, 6, 6>& A, const bool* unit_rows = nullptr);
     auto matrixL() const { return L.triangularView<Eigen::Lower>(); }
     auto matrixU() const { return L.transpose().triangularView<Eigen::Upper>(); }
   };
