@@ -21,6 +21,14 @@ std::shared_ptr<const Model> CompileText(const std::string& text) {
   return model;
 }
 
+// {G} of the plate's body after one state-derivative evaluation at time t from the initial state.
+Eigen::VectorXd BodyForceAt(const Model& model, double t) {
+  Workspace ws(model);
+  Eigen::VectorXd ydot;
+  EXPECT_TRUE(CalcStateDerivative(model, t, model.initial_state(), &ws, &ydot).ok);
+  return ws.bodies[0].G;
+}
+
 const char* kBody = R"(flexdyn_model: 1
 name: s
 bodies:
@@ -40,10 +48,7 @@ TEST(SurfaceForces, PlateOffTheReferencePointPushesAndTurns) {
   solar_pressure: {sun_direction: [2, 0, 0], pressure: 0.01}
 )");
   ASSERT_TRUE(model);
-  Workspace ws(*model);
-  Eigen::VectorXd ydot;
-  ASSERT_TRUE(CalcStateDerivative(*model, 0.0, model->initial_state(), &ws, &ydot).ok);
-  const Eigen::VectorXd& G = ws.bodies[0].G;
+  const Eigen::VectorXd G = BodyForceAt(*model, 0.0);
   EXPECT_NEAR(G(2), 0.09, 1e-15);
   EXPECT_NEAR(G(3), -0.045, 1e-15);
   EXPECT_NEAR(G.head<2>().norm() + G.tail<2>().norm(), 0.0, 1e-15);
@@ -65,9 +70,7 @@ TEST(SurfaceForces, SolarPressureScaledBySunlitFraction) {
   const double b = std::asin(env.body_radius / 7.0e6);
   const double t_half = (M_PI - b) / n;  // the sun's centre on the Earth's limb
   for (double t : {0.0, M_PI / n, t_half}) {
-    Workspace ws(*model);
-    Eigen::VectorXd ydot;
-    ASSERT_TRUE(CalcStateDerivative(*model, t, model->initial_state(), &ws, &ydot).ok);
+    const Eigen::VectorXd G = BodyForceAt(*model, t);
     // At the plate's point (0, 2, 0) of N: the fraction changes by ~1e-4 per metre there.
     const double nu = CalcSunlitFractionAt(env, t, Eigen::Vector3d(0, 2, 0));
     if (t == 0.0) {
@@ -77,8 +80,8 @@ TEST(SurfaceForces, SolarPressureScaledBySunlitFraction) {
     } else {
       EXPECT_NEAR(nu, 0.5, 0.05);
     }
-    EXPECT_NEAR(ws.bodies[0].G(2), 0.09 * nu, 1e-15) << "t = " << t;
-    EXPECT_NEAR(ws.bodies[0].G(3), -0.045 * nu, 1e-15) << "t = " << t;
+    EXPECT_NEAR(G(2), 0.09 * nu, 1e-15) << "t = " << t;
+    EXPECT_NEAR(G(3), -0.045 * nu, 1e-15) << "t = " << t;
   }
 }
 
@@ -90,10 +93,7 @@ TEST(SurfaceForces, DragOnPlateOffTheReferencePoint) {
   text.replace(text.find("type: free}"), 11, "type: free, coordinates: {x: {rate: 5}}}");
   const auto model = CompileText(text);
   ASSERT_TRUE(model);
-  Workspace ws(*model);
-  Eigen::VectorXd ydot;
-  ASSERT_TRUE(CalcStateDerivative(*model, 0.0, model->initial_state(), &ws, &ydot).ok);
-  const Eigen::VectorXd& G = ws.bodies[0].G;
+  const Eigen::VectorXd G = BodyForceAt(*model, 0.0);
   EXPECT_NEAR(G(2), 1.65, 1e-13);
   EXPECT_NEAR(G(3), -0.825, 1e-13);
   EXPECT_NEAR(G.head<2>().norm() + G.tail<2>().norm(), 0.0, 1e-15);

@@ -547,9 +547,13 @@ wheels:
   const double I1 = 400.0, I2 = 300.0, I3 = 200.0, W = 0.5, J_s = 0.5;
   for (const double factor : {2.0, 0.5}) {
     const double h = factor * (I1 - I2) * W;
-    const std::string path = ScratchPath("plant_gyrostat.yaml");
-    std::ofstream(path) << R"(flexdyn_model: 1
-name: plant_gyrostat
+    // The bus spinning about its intermediate axis with a wheel along it: constant speed, or
+    // free (variable-speed, torque-free) about the equilibrium the program finds, whose spin
+    // rate is a speed and must be held (to first order the criterion is the same, h entering
+    // the nutation equations only at second order).
+    auto write_gyrostat = [&](const std::string& name, const std::string& wheel_mode) {
+      const std::string path = ScratchPath(name + ".yaml");
+      std::ofstream(path) << "flexdyn_model: 1\nname: " << name << R"(
 bodies:
   - {name: bus, mass: 500 kg, inertia: {xx: 400, yy: 300, zz: 200}}
 hinges:
@@ -558,23 +562,12 @@ sensors:
   - {name: mount, body: bus, position: [0, 0, 0]}
 wheels:
   - {name: rw, sensor: mount, spin_axis: m, spin_inertia: 0.5, transverse_inertia: 0.3,
-     constant_speed: true, initial_speed: )" << h / J_s << "}\n";
-    const linear::StateSpace g = LinearizeSample(path, linear::OperatingPointRequest::Kind::kInitialState);
-    // The same with a free (variable-speed, torque-free) wheel about the equilibrium the program
-    // finds: the wheel's spin rate is a speed and must be held (to first order the criterion is
-    // the same, h entering the nutation equations only at second order).
-    const std::string free_path = ScratchPath("plant_gyrostat_free_wheel.yaml");
-    std::ofstream(free_path) << R"(flexdyn_model: 1
-name: plant_gyrostat_free_wheel
-bodies:
-  - {name: bus, mass: 500 kg, inertia: {xx: 400, yy: 300, zz: 200}}
-hinges:
-  - {name: float, p: {body: inertial}, q: {body: bus}, type: free, coordinates: {theta2: {rate: 0.5}}}
-sensors:
-  - {name: mount, body: bus, position: [0, 0, 0]}
-wheels:
-  - {name: rw, sensor: mount, spin_axis: m, spin_inertia: 0.5, transverse_inertia: 0.3, initial_speed: )"
-                         << h / J_s << "}\n";
+     )" << wheel_mode << "initial_speed: " << h / J_s << "}\n";
+      return path;
+    };
+    const linear::StateSpace g = LinearizeSample(write_gyrostat("plant_gyrostat", "constant_speed: true, "),
+                                                 linear::OperatingPointRequest::Kind::kInitialState);
+    const std::string free_path = write_gyrostat("plant_gyrostat_free_wheel", "");
     const linear::StateSpace gf = LinearizeSample(free_path, linear::OperatingPointRequest::Kind::kEquilibrium);
     const double lambda2 = -(I2 * W + h - I3 * W) * (I2 * W + h - I1 * W) / (I1 * I3);
     const cd expected = lambda2 < 0.0 ? cd(0.0, std::sqrt(-lambda2)) : cd(std::sqrt(lambda2), 0.0);
