@@ -141,6 +141,112 @@ void CalcChildAcceleration(const ArticulatedBody& child, const TreeHinge& th, bo
   Factor<kN>(child).matrixU().solveInPlace(a);
 }
 
+// A rigid child's [b] is block lower triangular (CalcHingeCoefficients: the rotation rows
+// have no v columns); the joint-space elimination relies on it.
+bool IsBlockLowerTriangular(const Eigen::MatrixXd& b) {
+  return b.cols() == 6 && b.block<3, 3>(0, 3).isZero(0.0);
+}
+
+// Inverse of a 3 x 3 block by cofactors; false if it is numerically singular.
+bool Invert3(const Eigen::Matrix3d& a, Eigen::Matrix3d* inv) {
+  const double det = a.determinant();
+  const double scale = a.cwiseAbs().maxCoeff();
+  if (!(std::abs(det) > 1e-12 * scale * scale * scale)) return false;
+  *inv = a.inverse();
+  return true;
+}
+
+// Child side of a joint-space hinge (ConstraintSolver::JointSpaceHinge): B_inv, S, c, U, D^-1
+// and A. False if b_child or S^T M S is singular.
+bool EliminateJointSpaceChild(const ArticulatedBody& child, const Eigen::MatrixXd& b_child,
+                              const Hinge& hinge, const double* rhs, TreeHinge* th, Mat6* A) {
+  ConstraintSolver::JointSpaceHinge& js = th->js;
+  const Eigen::Map<const Mat6> b(b_child.data());
+  Eigen::Matrix3d a_inv, d_inv;
+  if (!Invert3(b.topLeftCorner<3, 3>(), &a_inv) || !Invert3(b.bottomRightCorner<3, 3>(), &d_inv))
+    return false;
+  // [a 0; c d]^-1 = [a^-1 0; -d^-1 c a^-1 d^-1].
+  js.B_inv.topLeftCorner<3, 3>() = a_inv;
+  js.B_inv.topRightCorner<3, 3>().setZero();
+  js.B_inv.bottomLeftCorner<3, 3>().noalias() = -d_inv * (b.bottomLeftCorner<3, 3>() * a_inv);
+  js.B_inv.bottomRightCorner<3, 3>() = d_inv;
+  Vec6 r = Vec6::Zero();
+  for (size_t i = 0; i < hinge.constrained_coords.size(); ++i)
+    r(hinge.constrained_coords[i]) = rhs[i];
+  js.c.noalias() = js.B_inv * r;
+  js.M = Eigen::Map<const Mat6>(child.M.data()).selfadjointView<Eigen::Lower>();
+  const int nf = static_cast<int>(hinge.free_coords.size());
+  js.S.resize(6, nf);
+  for (int i = 0; i < nf; ++i) js.S.col(i) = js.B_inv.col(hinge.free_coords[i]);
+  js.U.noalias() = js.M * js.S;
+  const double m_scale = js.M.diagonal().cwiseAbs().maxCoeff();
+  js.D_inv.resize(nf, nf);
+  if (nf == 1) {
+    const double d = js.S.col(0).dot(js.U.col(0));
+    if (!(d > 1e-12 * m_scale * js.S.col(0).squaredNorm())) return false;
+    js.D_inv(0, 0) = 1.0 / d;
+    A->noalias() = js.M - js.U * js.D_inv(0, 0) * js.U.transpose();
+  } else {
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> D =
+        js.S.transpose() * js.U;
+    Eigen::LLT<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>> llt(D);
+    if (llt.info() != Eigen::Success) return false;
+    for (int i = 0; i < nf; ++i) {
+      const double l = llt.matrixLLT()(i, i);
+      if (!(l * l > 1e-12 * m_scale * js.S.col(i).squaredNorm())) return false;
+    }
+    js.D_inv.setIdentity();
+    llt.solveInPlace(js.D_inv);
+    A->noalias() = js.M - js.U * js.D_inv * js.U.transpose();
+  }
+  return true;
+}
+
+// Parent side of a joint-space hinge: X = b_c^-1 b_p, M_p += X^T A X, G_p += X^T (A c - G +
+// U D^-1 S^T G) with the child's (articulated) G.
+template <int kN>
+void AddJointSpaceToParent(const Eigen::MatrixXd& b_parent, const Mat6& A,
+                           const ArticulatedBody& child, TreeHinge* th, ArticulatedBody* parent) {
+  ConstraintSolver::JointSpaceHinge& js = th->js;
+  const int n = static_cast<int>(parent->M.rows());
+  Eigen::Map<Eigen::Matrix<double, 6, kN>> X(js.X.data(), 6, n);
+  Eigen::Map<Eigen::Matrix<double, 6, kN>> AX(js.AX.data(), 6, n);
+  X.noalias() = js.B_inv * Eigen::Map<const Eigen::Matrix<double, 6, kN>>(b_parent.data(), 6, n);
+  AX.noalias() = A * X;
+  Eigen::Map<Mat<kN>> M(parent->M.data(), n, n);
+  if constexpr (kN == 6) {
+    for (int j = 0; j < 6; ++j)  // lower triangle only: Cholesky6 reads no more
+      for (int i = j; i < 6; ++i) M(i, j) += X.col(i).dot(AX.col(j));
+  } else {
+    M.noalias() += X.transpose().lazyProduct(AX);
+  }
+  const Eigen::Map<const Vec6> G(child.G.data());
+  Vec6 f = A * js.c - G;
+  f.noalias() += js.U * (js.D_inv * (js.S.transpose() * G));
+  Eigen::Map<Vec<kN>>(parent->G.data(), n).noalias() += X.transpose() * f;
+}
+
+// Base to tip for a joint-space hinge: the child's accelerations and the hinge's multipliers.
+template <int kN>
+void CalcJointSpaceChild(const ArticulatedBody& child, const TreeHinge& th,
+                         const Eigen::VectorXd* U_dot_parent, Vec6* lambda6,
+                         Eigen::VectorXd* U_dot) {
+  const ConstraintSolver::JointSpaceHinge& js = th.js;
+  Vec6 a = js.c;
+  if (U_dot_parent != nullptr) {
+    const int n = static_cast<int>(U_dot_parent->size());
+    a.noalias() -= Eigen::Map<const Eigen::Matrix<double, 6, kN>>(js.X.data(), 6, n) *
+                   Eigen::Map<const Vec<kN>>(U_dot_parent->data(), n);
+  }
+  const Eigen::Map<const Vec6> G(child.G.data());
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> beta_ddot_free =
+      js.D_inv * (js.S.transpose() * G - js.U.transpose() * a);
+  a.noalias() += js.S * beta_ddot_free;
+  Eigen::Map<Vec6>(U_dot->data()) = a;
+  const Vec6 f = js.M * a - G;
+  lambda6->noalias() = js.B_inv.transpose() * f;
+}
+
 bool IsRigid(const Eigen::MatrixXd& M) { return M.rows() == 6; }
 
 }  // namespace
@@ -197,6 +303,10 @@ ConstraintSolver::ConstraintSolver(
     th.Z.setZero(model.body(th.child).inertia.size(), 6);
     th.T.setZero(6, th.parent >= 0 ? model.body(th.parent).inertia.size() : 0);
     th.s.setZero();
+    const int n_parent = th.parent >= 0 ? model.body(th.parent).inertia.size() : 0;
+    th.joint_space = model.body(th.child).inertia.size() == 6 && !hinge.constrained_coords.empty();
+    th.js.X.setZero(6, n_parent);
+    th.js.AX.setZero(6, n_parent);
   }
   use_dense_ = model.has_loops();
   S_dense_.setZero(model.num_constraints(), model.num_constraints());
@@ -215,12 +325,26 @@ bool ConstraintSolver::SolveTree(const Model& model, const Eigen::VectorXd& rhs,
     TreeHinge& th = *it;
     const Hinge& hinge = model.hinge(th.hinge);
     ArticulatedBody& child = articulated_[th.child];
-    if (!(IsRigid(child.M) ? FactorBody<6>(&child) : FactorBody<Eigen::Dynamic>(&child)))
-      return false;
-    if (hinge.constrained_coords.empty()) continue;
     const kinematics::HingeCoefficients& coeff = ws->hinges[th.hinge].coeff;
     const Eigen::MatrixXd& b_child = th.child_on_q ? coeff.b_q : coeff.b_p;
     const double* rhs_rows = rhs.data() + hinge.lambda_offset;
+    th.joint_space_used = th.joint_space && IsBlockLowerTriangular(b_child);
+    if (th.joint_space_used) {
+      Mat6 A;
+      if (!EliminateJointSpaceChild(child, b_child, hinge, rhs_rows, &th, &A)) return false;
+      if (th.parent < 0) continue;
+      ArticulatedBody& parent = articulated_[th.parent];
+      const Eigen::MatrixXd& b_parent = th.child_on_q ? coeff.b_p : coeff.b_q;
+      if (IsRigid(parent.M)) {
+        AddJointSpaceToParent<6>(b_parent, A, child, &th, &parent);
+      } else {
+        AddJointSpaceToParent<Eigen::Dynamic>(b_parent, A, child, &th, &parent);
+      }
+      continue;
+    }
+    if (!(IsRigid(child.M) ? FactorBody<6>(&child) : FactorBody<Eigen::Dynamic>(&child)))
+      return false;
+    if (hinge.constrained_coords.empty()) continue;
     const bool ok =
         IsRigid(child.M)
             ? EliminateChildSide<6>(child, b_child, hinge, rhs_rows, &th, &pivot_min, &pivot_max)
@@ -241,6 +365,21 @@ bool ConstraintSolver::SolveTree(const Model& model, const Eigen::VectorXd& rhs,
   // Base to tip: multipliers of each hinge, then its child's accelerations.
   for (const TreeHinge& th : tree_) {
     const Hinge& hinge = model.hinge(th.hinge);
+    if (th.joint_space_used) {
+      const Eigen::VectorXd* U_dot_parent =
+          th.parent >= 0 ? &ws->bodies[th.parent].U_dot : nullptr;
+      Vec6 lambda6;
+      if (U_dot_parent == nullptr || U_dot_parent->size() == 6) {
+        CalcJointSpaceChild<6>(articulated_[th.child], th, U_dot_parent, &lambda6,
+                               &ws->bodies[th.child].U_dot);
+      } else {
+        CalcJointSpaceChild<Eigen::Dynamic>(articulated_[th.child], th, U_dot_parent, &lambda6,
+                                            &ws->bodies[th.child].U_dot);
+      }
+      int row = hinge.lambda_offset;
+      for (int c : hinge.constrained_coords) (*lambda)(row++) = lambda6(c);
+      continue;
+    }
     const bool constrained = !hinge.constrained_coords.empty();
     Vec6 lambda6 = Vec6::Zero();
     if (constrained) {

@@ -53,6 +53,27 @@ class ConstraintSolver {
     Cholesky6 llt6;                   ///< M = L L^T, rigid bodies
     Eigen::LLT<Eigen::MatrixXd> llt;  ///< M = L L^T, flexible bodies
   };
+  /// Joint-space elimination of a tree hinge whose child is rigid, whose [b_child] (6 x 6) is
+  /// then invertible (block lower triangular: rotation rates do not depend on v). With
+  /// X = b_c^-1 b_p, S = the free columns of b_c^-1, c = b_c^-1 r (r: the II-6 right-hand side
+  /// on constrained rows, 0 on free rows) the child's motion is U_dot_c = c - X U_dot_p +
+  /// S beta_ddot_f; its free rows carry no multiplier (S^T (M U_dot_c - G) = 0), so
+  ///   beta_ddot_f = D^-1 (S^T G - U^T (c - X U_dot_p)),  U = M S,  D = S^T M S,
+  ///   parent:  M_p += X^T A X,  G_p += X^T (A c - G + U D^-1 S^T G),  A = M - U D^-1 U^T,
+  ///   lambda = b_c^-T (M U_dot_c - G)   (its free entries vanish).
+  /// The same equations as the constraint-space form (A = b_c^T D_cc^-1 b_c in its terms), but
+  /// only D (nf x nf, one scalar for a revolute) is inverted and M needs no factor: the
+  /// articulated-body recursion, with [b] in place of spatial transforms.
+  struct JointSpaceHinge {
+    Eigen::Matrix<double, 6, 6> B_inv;                    ///< b_child^-1
+    Eigen::Matrix<double, 6, Eigen::Dynamic> X;           ///< b_child^-1 b_parent
+    Eigen::Matrix<double, 6, Eigen::Dynamic> AX;          ///< scratch: A X
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> S;  ///< free columns of b_child^-1
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> U;  ///< M S
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> D_inv;  ///< (S^T M S)^-1
+    Eigen::Matrix<double, 6, 6> M;  ///< the child's articulated matrix, both triangles
+    Eigen::Matrix<double, 6, 1> c;  ///< b_child^-1 r
+  };
   /// A tree hinge joining `parent` (-1: inertial) to `child`. Its six coordinates are kept in
   /// place; the rows of free coordinates are zero in B and identity in D, so their multipliers
   /// are zero and every block is a fixed 6 x 6.
@@ -63,6 +84,10 @@ class ConstraintSolver {
     Eigen::Matrix<double, 6, Eigen::Dynamic> T;  ///< 6 x (6+N_parent): L_D^-1 B_parent
     Cholesky6 D_llt;  ///< D = B_child M^-1 B_child^T = L_D L_D^T
     Eigen::Matrix<double, 6, 1> s;               ///< L_D^-1 (rhs - B_child M^-1 G)
+    /// Rigid child: eliminated in joint space instead (see JointSpaceHinge).
+    bool joint_space = false;  ///< eligible (rigid child, constrained rows)
+    bool joint_space_used = false;  ///< in the current evaluation
+    JointSpaceHinge js;
   };
 
  private:
