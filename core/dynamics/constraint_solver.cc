@@ -2,6 +2,7 @@
 
 #include <Eigen/QR>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -162,31 +163,42 @@ bool EliminateJointSpaceChild(const ArticulatedBody& child, const Eigen::MatrixX
                               const Hinge& hinge, const double* rhs, TreeHinge* th, Mat6* A) {
   ConstraintSolver::JointSpaceHinge& js = th->js;
   const Eigen::Map<const Mat6> b(b_child.data());
-  Eigen::Matrix3d a_inv, d_inv;
-  if (!Invert3(b.topLeftCorner<3, 3>(), &a_inv) || !Invert3(b.bottomRightCorner<3, 3>(), &d_inv))
-    return false;
+  assert(IsBlockLowerTriangular(b_child));
+  Eigen::Matrix3d a_inv;
+  if (!Invert3(b.topLeftCorner<3, 3>(), &a_inv)) return false;
+  // d is orthogonal (R_PQ R_QB, or -R_PB for a child on the p side): d^-1 = d^T.
+  const Eigen::Matrix3d d_inv = b.bottomRightCorner<3, 3>().transpose();
   // [a 0; c d]^-1 = [a^-1 0; -d^-1 c a^-1 d^-1].
+  Eigen::Matrix3d ca_inv;
+  ca_inv.noalias() = b.bottomLeftCorner<3, 3>() * a_inv;
   js.B_inv.topLeftCorner<3, 3>() = a_inv;
   js.B_inv.topRightCorner<3, 3>().setZero();
-  js.B_inv.bottomLeftCorner<3, 3>().noalias() = -d_inv * (b.bottomLeftCorner<3, 3>() * a_inv);
+  js.B_inv.bottomLeftCorner<3, 3>().noalias() = -d_inv * ca_inv;
   js.B_inv.bottomRightCorner<3, 3>() = d_inv;
   Vec6 r = Vec6::Zero();
   for (size_t i = 0; i < hinge.constrained_coords.size(); ++i)
     r(hinge.constrained_coords[i]) = rhs[i];
-  js.c.noalias() = js.B_inv * r;
+  js.c.head<3>().noalias() = a_inv * r.head<3>();
+  js.c.tail<3>().noalias() = js.B_inv.bottomLeftCorner<3, 3>() * r.head<3>();
+  js.c.tail<3>().noalias() += d_inv * r.tail<3>();
   js.M = Eigen::Map<const Mat6>(child.M.data()).selfadjointView<Eigen::Lower>();
   const int nf = static_cast<int>(hinge.free_coords.size());
   js.S.resize(6, nf);
   for (int i = 0; i < nf; ++i) js.S.col(i) = js.B_inv.col(hinge.free_coords[i]);
-  js.U.noalias() = js.M * js.S;
+  js.U.resize(6, nf);
   const double m_scale = js.M.diagonal().cwiseAbs().maxCoeff();
   js.D_inv.resize(nf, nf);
-  if (nf == 1) {
-    const double d = js.S.col(0).dot(js.U.col(0));
-    if (!(d > 1e-12 * m_scale * js.S.col(0).squaredNorm())) return false;
+  if (nf == 1) {  // fixed-size: a revolute or a slider
+    const Vec6 s1 = js.S.col(0);
+    const Vec6 u1 = js.M * s1;
+    js.U.col(0) = u1;
+    const double d = s1.dot(u1);
+    if (!(d > 1e-12 * m_scale * s1.squaredNorm())) return false;
     js.D_inv(0, 0) = 1.0 / d;
-    A->noalias() = js.M - js.U * js.D_inv(0, 0) * js.U.transpose();
+    const Vec6 u1_scaled = u1 * js.D_inv(0, 0);
+    A->noalias() = js.M - u1_scaled * u1.transpose();
   } else {
+    js.U.noalias() = js.M * js.S;
     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> D =
         js.S.transpose() * js.U;
     Eigen::LLT<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>> llt(D);
@@ -202,28 +214,86 @@ bool EliminateJointSpaceChild(const ArticulatedBody& child, const Eigen::MatrixX
   return true;
 }
 
-// Parent side of a joint-space hinge: X = b_c^-1 b_p, M_p += X^T A X, G_p += X^T (A c - G +
-// U D^-1 S^T G) with the child's (articulated) G.
-template <int kN>
-void AddJointSpaceToParent(const Eigen::MatrixXd& b_parent, const Mat6& A,
-                           const ArticulatedBody& child, TreeHinge* th, ArticulatedBody* parent) {
-  ConstraintSolver::JointSpaceHinge& js = th->js;
-  const int n = static_cast<int>(parent->M.rows());
-  Eigen::Map<Eigen::Matrix<double, 6, kN>> X(js.X.data(), 6, n);
-  Eigen::Map<Eigen::Matrix<double, 6, kN>> AX(js.AX.data(), 6, n);
-  X.noalias() = js.B_inv * Eigen::Map<const Eigen::Matrix<double, 6, kN>>(b_parent.data(), 6, n);
-  AX.noalias() = A * X;
-  Eigen::Map<Mat<kN>> M(parent->M.data(), n, n);
-  if constexpr (kN == 6) {
-    for (int j = 0; j < 6; ++j)  // lower triangle only: Cholesky6 reads no more
-      for (int i = j; i < 6; ++i) M(i, j) += X.col(i).dot(AX.col(j));
-  } else {
-    M.noalias() += X.transpose().lazyProduct(AX);
-  }
+// G_p += X^T (A c - G + U D^-1 S^T G), the force part of the joint-space elimination (G: the
+// child's articulated force).
+template <typename XType>
+void AddJointSpaceForce(const ArticulatedBody& child, const Mat6& A, const TreeHinge& th,
+                        const XType& X, ArticulatedBody* parent) {
+  const ConstraintSolver::JointSpaceHinge& js = th.js;
   const Eigen::Map<const Vec6> G(child.G.data());
   Vec6 f = A * js.c - G;
-  f.noalias() += js.U * (js.D_inv * (js.S.transpose() * G));
-  Eigen::Map<Vec<kN>>(parent->G.data(), n).noalias() += X.transpose() * f;
+  if (js.S.cols() == 1) {
+    f += Vec6(js.U.col(0)) * (js.D_inv(0, 0) * Vec6(js.S.col(0)).dot(G));
+  } else {
+    f.noalias() += js.U * (js.D_inv * (js.S.transpose() * G));
+  }
+  const int n = static_cast<int>(X.cols());
+  Eigen::Map<Vec<XType::ColsAtCompileTime>>(parent->G.data(), n).noalias() += X.transpose() * f;
+}
+
+// Parent side of a joint-space hinge with a flexible parent: X = b_c^-1 b_p (6 x (6+N)),
+// M_p += X^T A X and the force part.
+void AddJointSpaceToFlexibleParent(const Eigen::MatrixXd& b_parent, const Mat6& A,
+                                   const ArticulatedBody& child, TreeHinge* th,
+                                   ArticulatedBody* parent) {
+  ConstraintSolver::JointSpaceHinge& js = th->js;
+  js.X.noalias() = js.B_inv * b_parent;
+  js.AX.noalias() = A * js.X;
+  parent->M.noalias() += js.X.transpose().lazyProduct(js.AX);  // small: no GEMM packing
+  AddJointSpaceForce(child, A, *th, js.X, parent);
+}
+
+// Skew(r) m and m Skew(r) for a 3 x 3 m, by cross products (18 instead of 27 multiplications).
+Eigen::Matrix3d SkewTimes(const Eigen::Vector3d& r, const Eigen::Matrix3d& m) {
+  Eigen::Matrix3d out;
+  for (int j = 0; j < 3; ++j) out.col(j) = r.cross(m.col(j));
+  return out;
+}
+
+// AddJointSpaceToParent for a rigid parent and a rigid child. With no relative rate the child
+// moves with the parent, U_c = -X U_p, so X is minus a rigid-body transform:
+// X = [E 0; -E Skew(r) E], E = -R_cp orthogonal, r the offset of the reference points. Then
+// X^T A X = T^T (R^T A R) T with R = diag(E, E), T = [I 0; -Skew(r) I]: six 3 x 3 products
+// and three cross-product sweeps instead of the fourteen 3 x 3 products of the block form
+// (the articulated-inertia transform of Featherstone, Rigid Body Dynamics Algorithms, 2.8).
+// Writes the lower triangle of M_p (Cholesky6 and the joint-space child read no more).
+void AddJointSpaceToRigidParent(const Eigen::MatrixXd& b_parent, const Mat6& A,
+                                const ArticulatedBody& child, TreeHinge* th,
+                                ArticulatedBody* parent) {
+  using Mat3 = Eigen::Matrix3d;
+  ConstraintSolver::JointSpaceHinge& js = th->js;
+  const Eigen::Map<const Mat6> bp(b_parent.data());
+  Eigen::Map<Mat6> X(js.X.data());
+  const auto Bi11 = js.B_inv.topLeftCorner<3, 3>();
+  Mat3 E, F;
+  E.noalias() = Bi11 * bp.topLeftCorner<3, 3>();
+  F.noalias() = js.B_inv.bottomLeftCorner<3, 3>() * bp.topLeftCorner<3, 3>();
+  F.noalias() += js.B_inv.bottomRightCorner<3, 3>() * bp.bottomLeftCorner<3, 3>();
+  X.topLeftCorner<3, 3>() = E;
+  X.topRightCorner<3, 3>().setZero();
+  X.bottomLeftCorner<3, 3>() = F;
+  X.bottomRightCorner<3, 3>() = E;
+  // Skew(r) = -E^T F (E^T E = I); its antisymmetric part gives r.
+  Mat3 r_skew;
+  r_skew.noalias() = -E.transpose() * F;
+  const Eigen::Vector3d r(0.5 * (r_skew(2, 1) - r_skew(1, 2)), 0.5 * (r_skew(0, 2) - r_skew(2, 0)),
+                          0.5 * (r_skew(1, 0) - r_skew(0, 1)));
+  // B = R^T A R.
+  Mat3 AE, B11, B21, B22;
+  AE.noalias() = A.topLeftCorner<3, 3>() * E;
+  B11.noalias() = E.transpose() * AE;
+  AE.noalias() = A.bottomLeftCorner<3, 3>() * E;
+  B21.noalias() = E.transpose() * AE;
+  AE.noalias() = A.bottomRightCorner<3, 3>() * E;
+  B22.noalias() = E.transpose() * AE;
+  // T^T B T = [B11 + Q + Q^T - Skew(r) P, .; B21 - P, B22], P = B22 Skew(r), Q = Skew(r) B21.
+  const Mat3 P = -SkewTimes(r, B22.transpose()).transpose();  // B22 Skew(r)
+  const Mat3 Q = SkewTimes(r, B21);
+  Eigen::Map<Mat6> M(parent->M.data());
+  M.topLeftCorner<3, 3>() += B11 + Q + Q.transpose() - SkewTimes(r, P);
+  M.bottomLeftCorner<3, 3>() += B21 - P;
+  M.bottomRightCorner<3, 3>() += B22;
+  AddJointSpaceForce(child, A, *th, X, parent);
 }
 
 // Base to tip for a joint-space hinge: the child's accelerations and the hinge's multipliers.
@@ -239,9 +309,15 @@ void CalcJointSpaceChild(const ArticulatedBody& child, const TreeHinge& th,
                    Eigen::Map<const Vec<kN>>(U_dot_parent->data(), n);
   }
   const Eigen::Map<const Vec6> G(child.G.data());
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> beta_ddot_free =
-      js.D_inv * (js.S.transpose() * G - js.U.transpose() * a);
-  a.noalias() += js.S * beta_ddot_free;
+  if (js.S.cols() == 1) {
+    const Vec6 s1 = js.S.col(0);
+    const double beta_ddot = js.D_inv(0, 0) * (s1.dot(G) - Vec6(js.U.col(0)).dot(a));
+    a += s1 * beta_ddot;
+  } else {
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> beta_ddot_free =
+        js.D_inv * (js.S.transpose() * G - js.U.transpose() * a);
+    a.noalias() += js.S * beta_ddot_free;
+  }
   Eigen::Map<Vec6>(U_dot->data()) = a;
   const Vec6 f = js.M * a - G;
   lambda6->noalias() = js.B_inv.transpose() * f;
@@ -328,7 +404,8 @@ bool ConstraintSolver::SolveTree(const Model& model, const Eigen::VectorXd& rhs,
     const kinematics::HingeCoefficients& coeff = ws->hinges[th.hinge].coeff;
     const Eigen::MatrixXd& b_child = th.child_on_q ? coeff.b_q : coeff.b_p;
     const double* rhs_rows = rhs.data() + hinge.lambda_offset;
-    th.joint_space_used = th.joint_space && IsBlockLowerTriangular(b_child);
+    // A rigid child's [b] is block lower triangular by construction (IsBlockLowerTriangular).
+    th.joint_space_used = th.joint_space;
     if (th.joint_space_used) {
       Mat6 A;
       if (!EliminateJointSpaceChild(child, b_child, hinge, rhs_rows, &th, &A)) return false;
@@ -336,9 +413,10 @@ bool ConstraintSolver::SolveTree(const Model& model, const Eigen::VectorXd& rhs,
       ArticulatedBody& parent = articulated_[th.parent];
       const Eigen::MatrixXd& b_parent = th.child_on_q ? coeff.b_p : coeff.b_q;
       if (IsRigid(parent.M)) {
-        AddJointSpaceToParent<6>(b_parent, A, child, &th, &parent);
+        assert(IsBlockLowerTriangular(b_parent));
+        AddJointSpaceToRigidParent(b_parent, A, child, &th, &parent);
       } else {
-        AddJointSpaceToParent<Eigen::Dynamic>(b_parent, A, child, &th, &parent);
+        AddJointSpaceToFlexibleParent(b_parent, A, child, &th, &parent);
       }
       continue;
     }

@@ -81,28 +81,6 @@ void BodyFromPoint(const Eigen::Matrix3d& R_BP, const Eigen::Vector3d& rho,
   body->U.tail(body->xi_dot.size()) = body->xi_dot;
 }
 
-// w_PQ_Q = [pi] theta_dot (B-12), as CalcPi forms [pi] but without sincos of zero angles
-// (cos 0 = 1, sin 0 = 0 exactly: the same matrix). Locked angles are usually zero; sincos was
-// ~8 % of a rigid-chain evaluation.
-Eigen::Vector3d CalcEulerAngularVelocity(kinematics::EulerSequence sequence,
-                                         const Eigen::Vector3d& theta,
-                                         const Eigen::Vector3d& theta_dot) {
-  const std::array<int, 3> a = kinematics::SequenceAxes(sequence);
-  const Eigen::Matrix3d R3 = theta(2) == 0.0
-                                 ? Eigen::Matrix3d::Identity()
-                                 : kinematics::ElementaryRotation<double>(a[2], theta(2));
-  Eigen::Matrix3d pi;
-  if (theta(1) == 0.0) {
-    pi.col(0) = R3.row(a[0]).transpose();
-  } else {
-    const Eigen::Matrix3d R2 = kinematics::ElementaryRotation<double>(a[1], theta(1));
-    pi.col(0) = (R2 * R3).transpose().col(a[0]);
-  }
-  pi.col(1) = R3.transpose().col(a[1]);
-  pi.col(2) = Eigen::Vector3d::Unit(a[2]);
-  return pi * theta_dot;
-}
-
 BodyWork* BodyOf(int index, Workspace* ws) {
   return index < 0 ? nullptr : &ws->bodies[index];
 }
@@ -144,7 +122,8 @@ void UpdatePositions(const Model& model, double t, const Eigen::VectorXd& q, Wor
     }
     hw.coords.theta = hw.beta.head<3>();
     hw.coords.delta = hw.beta.tail<3>();
-    hw.R_PQ = kinematics::CalcHingeRotation(hinge, hw.coords);
+    kinematics::CalcHingeRotationTerms(hinge, hw.coords, &hw.rotation);
+    hw.R_PQ = hw.rotation.R_PQ;
     if (hinge.quaternion)
       hw.beta.head<3>() = hw.coords.theta =
           kinematics::CalcEulerAngles(hinge.sequence, hw.R_PQ, hw.coords.theta);
@@ -186,6 +165,7 @@ void UpdatePositions(const Model& model, double t, const Eigen::VectorXd& q, Wor
     hw.coords.delta = R_NP.transpose() * (p_NQ - p_NP);
     hw.beta.head<3>() = hw.coords.theta;
     hw.beta.tail<3>() = hw.coords.delta;
+    kinematics::CalcHingeRotationTerms(hinge, hw.coords, &hw.rotation);
     hw.closure.setZero();
     for (int c : hinge.constrained_coords) {
       double value, rate, accel;
@@ -224,10 +204,9 @@ void UpdateVelocities(const Model& model, double t, const Eigen::VectorXd& u, bo
     }
     hw.rates.rot = hw.beta_dot.head<3>();
     hw.rates.delta_dot = hw.beta_dot.tail<3>();
-    const Eigen::Vector3d w_PQ_Q =
-        hinge.quaternion ? hw.rates.rot
-                         : CalcEulerAngularVelocity(hinge.sequence, hw.coords.theta,
-                                                    hw.rates.rot);
+    // w_PQ_Q = [pi] theta_dot (B-12), [pi] from UpdatePositions.
+    const Eigen::Vector3d w_PQ_Q = hinge.quaternion ? hw.rates.rot
+                                                    : Eigen::Vector3d(hw.rotation.pi * hw.rates.rot);
     const Eigen::Vector3d& delta = hw.coords.delta;
     const Eigen::Matrix3d& R_PQ = hw.R_PQ;
     if (hinge.p_is_parent) {
@@ -262,7 +241,8 @@ Eigen::VectorXd CalcLoopVelocityResidual(const Model& model, bool homogeneous, W
     HingeWork& hw = ws->hinges[k];
     const BodyWork* bp = BodyOf(hinge.p.body, ws);
     const BodyWork* bq = BodyOf(hinge.q.body, ws);
-    kinematics::CalcHingeCoefficients(hinge, hw.coords, hw.rates, bp ? bp->xi : kNone, kNone,
+    kinematics::CalcHingeCoefficients(hinge, hw.coords, hw.rotation, hw.rates,
+                                      bp ? bp->xi : kNone, kNone,
                                       bq ? bq->xi : kNone, kNone, false, &hw.coeff);
     Eigen::Matrix<double, 6, 1> rate = hw.coeff.b_q * bq->U;
     if (bp != nullptr) rate += hw.coeff.b_p * bp->U;

@@ -87,7 +87,8 @@ bool CalcHingeTerms(const Model& model, double t, Workspace* ws, EvalStatus* sta
     }
     const BodyWork* bp = hinge.p.body >= 0 ? &ws->bodies[hinge.p.body] : nullptr;
     const BodyWork& bq = ws->bodies[hinge.q.body];
-    kinematics::CalcHingeCoefficients(hinge, hw.coords, hw.rates, bp ? bp->xi : NoModes(),
+    kinematics::CalcHingeCoefficients(hinge, hw.coords, hw.rotation, hw.rates,
+                                      bp ? bp->xi : NoModes(),
                                       bp ? bp->xi_dot : NoModes(), bq.xi, bq.xi_dot, true,
                                       &hw.coeff);
     hw.velocity_product.setZero();

@@ -60,6 +60,9 @@ struct HingeWork {
   Eigen::Vector3d rho_p = Eigen::Vector3d::Zero(), rho_q = Eigen::Vector3d::Zero();
   Eigen::MatrixXd Jsigma_p, Jsigma_q;
   Eigen::Matrix3d R_PQ = Eigen::Matrix3d::Identity();
+  /// R_PQ, [pi], [pi]^-1 of `coords` (UpdatePositions); for loop hinges formed from the Euler
+  /// angles of the body poses, so its R_PQ may differ from the one above by the closure error.
+  kinematics::HingeRotationTerms rotation;
   kinematics::HingeCoefficients coeff;
   Eigen::Matrix<double, 6, 1> velocity_product = Eigen::Matrix<double, 6, 1>::Zero();  ///< b_dot U
   Eigen::Matrix<double, 6, 1> closure = Eigen::Matrix<double, 6, 1>::Zero();  ///< loop hinges

@@ -15,11 +15,19 @@ struct Rated3 {
   Eigen::Matrix3d rate;
   bool constant = true;
   bool identity = false;
+  bool zero = false;  ///< value and rate exactly 0 (a point at its body's origin, delta = 0)
 };
 
 Rated3 Constant(const Eigen::Matrix3d& value) { return {value, Eigen::Matrix3d::Zero(), true}; }
 
+Rated3 Zero3() {
+  Rated3 r{Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), true};
+  r.zero = true;
+  return r;
+}
+
 Rated3 operator*(const Rated3& a, const Rated3& b) {
+  if (a.zero || b.zero) return Zero3();
   if (a.identity) return b;
   if (b.identity) return a;
   Rated3 r;
@@ -37,10 +45,16 @@ Rated3 operator*(const Rated3& a, const Rated3& b) {
 }
 
 Rated3 operator+(const Rated3& a, const Rated3& b) {
+  if (a.zero) return b;
+  if (b.zero) return a;
   return {a.value + b.value, a.rate + b.rate, a.constant && b.constant};
 }
 
-Rated3 operator-(const Rated3& a) { return {-a.value, -a.rate, a.constant}; }
+Rated3 operator-(const Rated3& a) {
+  Rated3 r{-a.value, -a.rate, a.constant};
+  r.zero = a.zero;
+  return r;
+}
 
 Rated3 Transpose(const Rated3& a) {
   if (a.identity) return a;
@@ -48,6 +62,7 @@ Rated3 Transpose(const Rated3& a) {
 }
 
 Rated3 SkewRated(const Eigen::Vector3d& v, const Eigen::Vector3d& v_dot, bool constant) {
+  if (v.isZero(0.0) && (constant || v_dot.isZero(0.0))) return Zero3();
   return {Skew<double>(v), Skew<double>(v_dot), constant};
 }
 
@@ -154,12 +169,11 @@ Rated3 ElementaryRotationRated(int axis, const Eigen::Matrix3d& E, double rate) 
 
 // R_PQ (B-6, or the quaternion's rotation) with its rate R_PQ Skew(w_PQ_Q), and the
 // rotational-rate map M = pi^-1 of II-82 (B-14; I for quaternion hinges) with its rate
-// -pi^-1 pi_dot pi^-1 (C-16). For Euler hinges R_PQ = R1 R2 R3 is formed exactly as
-// CalcRotationMatrix does, and [pi] has the columns (R2 R3)^T e_a1, R3^T e_a2, e_a3 (B-12).
-void HingeRotationAndRateMap(const Hinge& hinge, const HingeCoordinates& coords,
+// -pi^-1 pi_dot pi^-1 (C-16), from the rotation terms of CalcHingeRotationTerms.
+void HingeRotationAndRateMap(const Hinge& hinge, const HingeRotationTerms& rotation,
                              const HingeRates& rates, bool with_rates, Rated3* R_PQ, Rated3* M) {
+  *R_PQ = Constant(rotation.R_PQ);
   if (hinge.quaternion) {
-    *R_PQ = Constant(CalcHingeRotation(hinge, coords));
     if (with_rates) {
       R_PQ->rate.noalias() = R_PQ->value * Skew<double>(rates.rot);  // rot = w_PQ_Q
       R_PQ->constant = false;
@@ -167,26 +181,13 @@ void HingeRotationAndRateMap(const Hinge& hinge, const HingeCoordinates& coords,
     *M = Constant(Eigen::Matrix3d::Identity());
     return;
   }
-  const std::array<int, 3> a = SequenceAxes(hinge.sequence);
-  const Eigen::Vector3d& theta = coords.theta;
-  const Elementary rot1 = ElementaryRotationOrIdentity(a[0], theta(0));
-  const Elementary rot2 = ElementaryRotationOrIdentity(a[1], theta(1));
-  const Elementary rot3 = ElementaryRotationOrIdentity(a[2], theta(2));
-  const Eigen::Matrix3d& R2 = rot2.R;
-  const Eigen::Matrix3d& R3 = rot3.R;
-  *R_PQ = Constant(Product3(rot1, rot2, rot3));
-  Eigen::Matrix3d pi;
-  if (rot2.identity) {  // e_a1^T R3 exactly
-    pi.col(0) = R3.row(a[0]).transpose();
-  } else {
-    pi.col(0) = (R2.row(a[0]) * R3).transpose();
-  }
-  pi.col(1) = R3.row(a[1]).transpose();
-  pi.col(2) = Eigen::Vector3d::Unit(a[2]);
-  *M = Constant(pi.inverse());
+  *M = Constant(rotation.pi_inv);
   if (!with_rates) return;
+  const std::array<int, 3> a = SequenceAxes(hinge.sequence);
+  const Eigen::Matrix3d& R2 = rotation.R2;
+  const Eigen::Matrix3d& R3 = rotation.R3;
   const Eigen::Vector3d& theta_dot = rates.rot;
-  R_PQ->rate.noalias() = R_PQ->value * Skew<double>(pi * theta_dot);  // w_PQ_Q = pi theta_dot
+  R_PQ->rate.noalias() = R_PQ->value * Skew<double>(rotation.pi * theta_dot);  // w_PQ_Q
   R_PQ->constant = false;
   const Rated3 E2 = ElementaryRotationRated(a[1], R2, theta_dot(1));
   const Rated3 E3 = ElementaryRotationRated(a[2], R3, theta_dot(2));
@@ -198,11 +199,16 @@ void HingeRotationAndRateMap(const Hinge& hinge, const HingeCoordinates& coords,
   M->constant = false;
 }
 
-// Writes sign * m as a 3x3 block of [b] (and of [b_dot] when b_dot != nullptr) at (row, col).
+// Writes m (or -m) as a 3x3 block of [b] (and of [b_dot] when b_dot != nullptr) at (row, col).
 void SetBlock(const Rated3& m, int row, int col, Eigen::MatrixXd* b, Eigen::MatrixXd* b_dot,
-              double sign = 1.0) {
-  b->block<3, 3>(row, col) = sign * m.value;
-  if (b_dot != nullptr) b_dot->block<3, 3>(row, col) = sign * m.rate;
+              bool negate = false) {
+  if (negate) {
+    b->block<3, 3>(row, col) = -m.value;
+    if (b_dot != nullptr) b_dot->block<3, 3>(row, col) = -m.rate;
+  } else {
+    b->block<3, 3>(row, col) = m.value;
+    if (b_dot != nullptr) b_dot->block<3, 3>(row, col) = m.rate;
+  }
 }
 
 void SetZeroBlock(int row, int col, Eigen::MatrixXd* b, Eigen::MatrixXd* b_dot) {
@@ -230,7 +236,8 @@ void SetModalBlock(int row, const Rated3& m1, const Eigen::MatrixXd& K1, const R
 //         [ -C Skew(rho_q)  C      C h_q              ]     C = R_PQ R_QB
 //   b_p = [ A               0      A J_p sigma_p      ]     A = -M R_QP R_PB
 //         [ R_PB Skew(rho_p) + Skew(delta) R_PB  -R_PB  -R_PB h_p + Skew(delta) R_PB J_p sigma_p ]
-void Coefficients(const Hinge& hinge, const HingeCoordinates& coords, const HingeRates& rates,
+void Coefficients(const Hinge& hinge, const HingeCoordinates& coords,
+                  const HingeRotationTerms& rotation, const HingeRates& rates,
                   const Eigen::VectorXd& xi_p, const Eigen::VectorXd& xi_dot_p,
                   const Eigen::VectorXd& xi_q, const Eigen::VectorXd& xi_dot_q,
                   bool with_rates, HingeCoefficients* out) {
@@ -245,7 +252,7 @@ void Coefficients(const Hinge& hinge, const HingeCoordinates& coords, const Hing
     out->b_dot_q.resize(6, 6 + nq);
   }
   Rated3 R_PQ, M;
-  HingeRotationAndRateMap(hinge, coords, rates, with_rates, &R_PQ, &M);
+  HingeRotationAndRateMap(hinge, rotation, rates, with_rates, &R_PQ, &M);
 
   const RatedPoint Q = PointPoseRated(hinge.q, xi_q, xi_dot_q, with_rates);
   const Rated3 R_QB = Transpose(Q.R_BP);
@@ -254,7 +261,7 @@ void Coefficients(const Hinge& hinge, const HingeCoordinates& coords, const Hing
   SetBlock(MR, 0, 0, &out->b_q, b_dot_q);
   SetZeroBlock(0, 3, &out->b_q, b_dot_q);
   SetBlock(C * SkewRated(Q.rho, Q.rho_dot, !with_rates || nq == 0), 3, 0, &out->b_q, b_dot_q,
-           -1.0);
+           true);
   SetBlock(C, 3, 3, &out->b_q, b_dot_q);
   if (nq > 0) {
     SetModalBlock(0, MR * Q.J, hinge.q.sigma, nullptr, nullptr, &out->b_q, b_dot_q);
@@ -274,7 +281,7 @@ void Coefficients(const Hinge& hinge, const HingeCoordinates& coords, const Hing
   SetZeroBlock(0, 3, &out->b_p, b_dot_p);
   SetBlock(R_PB * SkewRated(P.rho, P.rho_dot, !with_rates || np == 0) + DR, 3, 0, &out->b_p,
            b_dot_p);
-  SetBlock(R_PB, 3, 3, &out->b_p, b_dot_p, -1.0);
+  SetBlock(R_PB, 3, 3, &out->b_p, b_dot_p, true);
   if (np > 0) {
     SetModalBlock(0, A * P.J, hinge.p.sigma, nullptr, nullptr, &out->b_p, b_dot_p);
     const Rated3 DRJ = DR * P.J;
@@ -312,12 +319,51 @@ void CalcPointPose(const HingePoint& point, const Eigen::VectorXd& xi, Eigen::Ma
   Jsigma->noalias() = RotationVectorJacobian<double>(phi) * point.sigma;
 }
 
+void CalcHingeRotationTerms(const Hinge& hinge, const HingeCoordinates& coords,
+                            HingeRotationTerms* out) {
+  if (hinge.quaternion) {
+    *out = HingeRotationTerms();
+    out->R_PQ = CalcHingeRotation(hinge, coords);
+    return;
+  }
+  // R_PQ = R1 R2 R3 exactly as CalcRotationMatrix forms it; [pi] has the columns
+  // (R2 R3)^T e_a1, R3^T e_a2, e_a3 (B-12).
+  const std::array<int, 3> a = SequenceAxes(hinge.sequence);
+  const Eigen::Vector3d& theta = coords.theta;
+  const Elementary rot1 = ElementaryRotationOrIdentity(a[0], theta(0));
+  const Elementary rot2 = ElementaryRotationOrIdentity(a[1], theta(1));
+  const Elementary rot3 = ElementaryRotationOrIdentity(a[2], theta(2));
+  out->R_PQ = Product3(rot1, rot2, rot3);
+  out->R2 = rot2.R;
+  out->R3 = rot3.R;
+  if (rot2.identity) {  // e_a1^T R3 exactly
+    out->pi.col(0) = rot3.R.row(a[0]).transpose();
+  } else {
+    out->pi.col(0) = (rot2.R.row(a[0]) * rot3.R).transpose();
+  }
+  out->pi.col(1) = rot3.R.row(a[1]).transpose();
+  out->pi.col(2) = Eigen::Vector3d::Unit(a[2]);
+  out->pi_inv = out->pi.inverse();
+}
+
 void CalcHingeCoefficients(const Hinge& hinge, const HingeCoordinates& coords,
                            const HingeRates& rates, const Eigen::VectorXd& xi_p,
                            const Eigen::VectorXd& xi_dot_p, const Eigen::VectorXd& xi_q,
                            const Eigen::VectorXd& xi_dot_q, bool with_derivatives,
                            HingeCoefficients* out) {
-  Coefficients(hinge, coords, rates, xi_p, xi_dot_p, xi_q, xi_dot_q, with_derivatives, out);
+  HingeRotationTerms rotation;
+  CalcHingeRotationTerms(hinge, coords, &rotation);
+  Coefficients(hinge, coords, rotation, rates, xi_p, xi_dot_p, xi_q, xi_dot_q, with_derivatives,
+               out);
+}
+
+void CalcHingeCoefficients(const Hinge& hinge, const HingeCoordinates& coords,
+                           const HingeRotationTerms& rotation, const HingeRates& rates,
+                           const Eigen::VectorXd& xi_p, const Eigen::VectorXd& xi_dot_p,
+                           const Eigen::VectorXd& xi_q, const Eigen::VectorXd& xi_dot_q,
+                           bool with_derivatives, HingeCoefficients* out) {
+  Coefficients(hinge, coords, rotation, rates, xi_p, xi_dot_p, xi_q, xi_dot_q, with_derivatives,
+               out);
 }
 
 }  // namespace flexdyn::kinematics

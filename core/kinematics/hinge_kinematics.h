@@ -36,6 +36,18 @@ struct HingeRates {
 /// R_PQ of the hinge coordinates.
 Eigen::Matrix3d CalcHingeRotation(const Hinge& hinge, const HingeCoordinates& coords);
 
+/// The position-level rotation terms of a hinge: R_PQ, [pi] (B-12) with its inverse (II-82,
+/// B-14), and the elementary rotations R2, R3 that [pi_dot] (C-16) needs. Formed once per
+/// evaluation and shared by the velocity update and the coefficients, so that each free angle's
+/// sin/cos is evaluated once. Quaternion hinges: [pi] = I.
+struct HingeRotationTerms {
+  Eigen::Matrix3d R_PQ = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d pi = Eigen::Matrix3d::Identity(), pi_inv = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d R2 = Eigen::Matrix3d::Identity(), R3 = Eigen::Matrix3d::Identity();
+};
+void CalcHingeRotationTerms(const Hinge& hinge, const HingeCoordinates& coords,
+                            HingeRotationTerms* out);
+
 /// Pose of a point triad on its body at deformation xi: R_BP and rho_B (position in B), and the
 /// elastic rate matrix Jsigma (3 x N): w_BP_B = Jsigma * xi_dot.
 void CalcPointPose(const HingePoint& point, const Eigen::VectorXd& xi, Eigen::Matrix3d* R_BP,
@@ -54,5 +66,12 @@ void CalcHingeCoefficients(const Hinge& hinge, const HingeCoordinates& coords,
                            const Eigen::VectorXd& xi_dot_p, const Eigen::VectorXd& xi_q,
                            const Eigen::VectorXd& xi_dot_q, bool with_derivatives,
                            HingeCoefficients* out);
+
+/// The same, with the rotation terms of `coords` already formed (CalcHingeRotationTerms).
+void CalcHingeCoefficients(const Hinge& hinge, const HingeCoordinates& coords,
+                           const HingeRotationTerms& rotation, const HingeRates& rates,
+                           const Eigen::VectorXd& xi_p, const Eigen::VectorXd& xi_dot_p,
+                           const Eigen::VectorXd& xi_q, const Eigen::VectorXd& xi_dot_q,
+                           bool with_derivatives, HingeCoefficients* out);
 
 }  // namespace flexdyn::kinematics
