@@ -176,8 +176,9 @@ std::vector<Eigen::MatrixXd> CalcGeometricStiffnessFromBeams(const FiniteElement
     throw std::invalid_argument("CalcGeometricStiffnessFromBeams: mode shapes need 6 n_nodes rows");
   }
   // Unit-coefficient fields in kGeometricLoadCases order.
-  std::vector<Eigen::Matrix3d> E(9, Eigen::Matrix3d::Zero());
-  std::vector<Eigen::Vector3d> a(9, Eigen::Vector3d::Zero());
+  const int num_cases = static_cast<int>(kGeometricLoadCases.size());
+  std::vector<Eigen::Matrix3d> E(num_cases, Eigen::Matrix3d::Zero());
+  std::vector<Eigen::Vector3d> a(num_cases, Eigen::Vector3d::Zero());
   E[0](0, 0) = 1.0;
   E[1](1, 1) = 1.0;
   E[2](2, 2) = 1.0;
@@ -187,6 +188,13 @@ std::vector<Eigen::MatrixXd> CalcGeometricStiffnessFromBeams(const FiniteElement
   a[6] = Eigen::Vector3d::UnitX();
   a[7] = Eigen::Vector3d::UnitY();
   a[8] = Eigen::Vector3d::UnitZ();
+  // Angular acceleration: f = -w_dot x rho = -skew(w_dot) rho, antisymmetric E.
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(i);
+    E[9 + i] << 0.0, -e.z(), e.y(),  //
+        e.z(), 0.0, -e.x(),          //
+        -e.y(), e.x(), 0.0;
+  }
 
   // Unit-force element matrices are reused: K_c = sum_e P_c,e Phi_e^T kg_e(1) Phi_e.
   const int num_elements = static_cast<int>(fe.beam_elements.size());
@@ -197,8 +205,8 @@ std::vector<Eigen::MatrixXd> CalcGeometricStiffnessFromBeams(const FiniteElement
     Phi_e << fe.mode_shapes.middleRows(6 * na, 6), fe.mode_shapes.middleRows(6 * nb, 6);
     unit_modal[e] = Phi_e.transpose() * GlobalElementGeometricStiffness(fe, na, nb, 1.0) * Phi_e;
   }
-  std::vector<Eigen::MatrixXd> cases(9, Eigen::MatrixXd::Zero(N, N));
-  for (int c = 0; c < 9; ++c) {
+  std::vector<Eigen::MatrixXd> cases(num_cases, Eigen::MatrixXd::Zero(N, N));
+  for (int c = 0; c < num_cases; ++c) {
     const Eigen::VectorXd P = CalcBeamAxialForces(fe, E[c], a[c]);
     for (int e = 0; e < num_elements; ++e) {
       if (P(e) != 0.0) cases[c] += P(e) * unit_modal[e];

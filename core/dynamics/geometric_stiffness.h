@@ -6,7 +6,9 @@
 // For each load case c of kGeometricLoadCases (model_spec.h) a body force per unit mass acts:
 //   W cases (c = 0..5):  f(rho) = -E_c rho with E_xx, E_yy, E_zz, E_xy + E_yx, E_xz + E_zx,
 //                        E_yz + E_zy (E_ab = unit matrix with a single 1 at (a, b));
-//   a cases (c = 6..8):  f = -e_x, -e_y, -e_z.
+//   a cases (c = 6..8):  f = -e_x, -e_y, -e_z;
+//   w_dot cases (c = 9..11): f(rho) = -e_x x rho, -e_y x rho, -e_z x rho (E = skew(e_i),
+//                        antisymmetric: the angular acceleration's tangential field).
 // The axial force in each beam element follows by statics on the beam tree rooted at
 // fe.root_node (outboard nodal inertia loads projected on the element axis); the element
 // geometric stiffness is the consistent Euler-Bernoulli P/(30 L) matrix in both bending planes.
@@ -38,8 +40,8 @@ Eigen::MatrixXd CalcBeamElementGeometricStiffness(double axial_force, double len
 Eigen::MatrixXd AssembleGeometricStiffness(const FiniteElementSpec& fe,
                                            const Eigen::VectorXd& axial_forces);
 
-/// The 9 modal geometric stiffness matrices (N x N each, N m per unit load coefficient) in
-/// kGeometricLoadCases order: K_c = Phi^T K_geo,c Phi. The generalized elastic force is
+/// The 12 modal geometric stiffness matrices (N x N each, symmetric, per unit load coefficient)
+/// in kGeometricLoadCases order: K_c = Phi^T K_geo,c Phi. The generalized elastic force is
 /// -sum_c load_c K_c xi (see GeometricStiffnessSpec). Throws if fe has no beam elements.
 std::vector<Eigen::MatrixXd> CalcGeometricStiffnessFromBeams(const FiniteElementSpec& fe);
 

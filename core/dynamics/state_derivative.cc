@@ -8,6 +8,7 @@
 #include "core/dynamics/constraint_solver.h"
 #include "core/dynamics/control_coupling.h"
 #include "core/dynamics/generalized_inputs.h"
+#include "core/dynamics/geometric_stiffening_load.h"
 #include "core/dynamics/momentum_wheels.h"
 #include "core/dynamics/multibody_kinematics.h"
 
@@ -125,8 +126,10 @@ void CalcBodyForces(const Body& body, bool geometric_stiffening, BodyWork* bw) {
   elastic.noalias() = body.stiffness * bw->xi;
   elastic.noalias() += body.damping * bw->xi_dot;
   if (geometric_stiffening && !body.geometric_stiffness.empty()) {
-    // Inertial loading of the body: centripetal field -W rho with W = w w^T - |w|^2 I, and the
-    // uniform field -(w x v) of the reference point's transport acceleration.
+    // Inertial loading of the body known before the constraint solve: centripetal field -W rho
+    // with W = w w^T - |w|^2 I, and the transport part -(w x v) of the reference point's
+    // acceleration. Its v_dot and w_dot parts (cases 6..11) follow the solve
+    // (CalcAccelerationDependentStiffening).
     const Eigen::Matrix3d W = w * w.transpose() - w.squaredNorm() * Eigen::Matrix3d::Identity();
     const Eigen::Vector3d a = w.cross(v);
     const double load[9] = {W(0, 0), W(1, 1), W(2, 2), W(0, 1), W(0, 2), W(1, 2),
@@ -288,8 +291,14 @@ EvalStatus CalcStateDerivative(const Model& model, double t, const Eigen::Vector
   AddAppliedForces(model, t, ws);
   if (ws->input_forces.size() > 0) AddGeneralizedInputForces(model, ws->input_forces, ws);
   if (model.num_wheels() > 0) AddWheelForces(model, ws);
-  // Step 5: Lagrange multipliers (II-6) and accelerations (II-1).
+  // Step 5: Lagrange multipliers (II-6) and accelerations (II-1); with geometric stiffening,
+  // repeated for the load of the accelerations themselves (geometric_stiffening_load.h).
   if (!CalcMultipliersAndAccelerations(model, t, ws, &status)) return status;
+  if (HasGeometricStiffening(model) &&
+      !CalcAccelerationDependentStiffening(
+          model, t, [&]() { return CalcMultipliersAndAccelerations(model, t, ws, &status); }, ws,
+          &status))
+    return status;
   AssembleStateDerivative(model, ws, ydot);
   CheckFinite(model, t, *ydot, "derivative of state ", &status);
   return status;

@@ -981,7 +981,7 @@ void ModelReader::ReadGeometricStiffness(const Item& item, FlexibleSpec* flex) {
     }
     if (flex->source != FlexibleSpec::Source::kFiniteElement) {
       r_.Error(*f.Find("from_fe"), "from_fe needs a finite_element body",
-               "give the load-case matrices W_xx ... a_z instead");
+               "give the load-case matrices W_xx ... wdot_z instead");
     } else if (flex->fe.beam_elements.empty()) {
       r_.Error(*f.Find("from_fe"), "from_fe needs beam_elements in finite_element",
                "add 'beam_elements: [[0, 1], ...]'");

@@ -268,12 +268,16 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
         }
       } else if (fs.geometric_stiffness.present) {
         body.geometric_stiffness = fs.geometric_stiffness.cases;
-        bool sizes_ok = body.geometric_stiffness.size() == 9;
+        // The 9 cases of older specs (no angular acceleration cases): those are zero.
+        if (body.geometric_stiffness.size() == 9)
+          body.geometric_stiffness.resize(kGeometricLoadCases.size(), Eigen::MatrixXd::Zero(n, n));
+        bool sizes_ok = body.geometric_stiffness.size() == kGeometricLoadCases.size();
         for (const Eigen::MatrixXd& K : body.geometric_stiffness)
           sizes_ok = sizes_ok && K.rows() == n && K.cols() == n;
         if (!sizes_ok)
           diags->Error(fs.loc, field + ".flexible.geometric_stiffness",
-                       "geometric stiffness needs 9 load cases of " + std::to_string(n) + " x " +
+                       "geometric stiffness needs " + std::to_string(kGeometricLoadCases.size()) +
+                           " (or 9) load cases of " + std::to_string(n) + " x " +
                            std::to_string(n));
       }
     }

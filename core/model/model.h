@@ -88,7 +88,8 @@ struct Body {
   std::string name;
   dynamics::BodyInertia inertia;
   Eigen::MatrixXd stiffness, damping;  ///< (N x N) modal [k], [C]
-  std::vector<Eigen::MatrixXd> geometric_stiffness;  ///< 9 (N x N) load cases, or empty
+  /// kGeometricLoadCases.size() (12) (N x N) load cases, or empty
+  std::vector<Eigen::MatrixXd> geometric_stiffness;
   /// FE bodies only (else empty), for deformed shapes: node positions (n_nodes x 3, m) and mode
   /// shapes (6 n_nodes x N; x, y, z, rx, ry, rz per node), as in FiniteElementSpec.
   Eigen::MatrixXd fe_node_positions_B, fe_mode_shapes;

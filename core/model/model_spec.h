@@ -111,11 +111,17 @@ struct FiniteElementSpec {
 ///   K_G = sum_c load_c * cases[c],
 /// load_c the body-frame inertial loading coefficients in kGeometricLoadCases order:
 ///   W_xx, W_yy, W_zz, W_xy, W_xz, W_yz  (W = w w^T - |w|^2 I, the centripetal field -W rho),
-///   a_x, a_y, a_z                       (uniform field -a, a = w x v of the reference point).
+///   a_x, a_y, a_z                       (uniform field -a, a = v_dot + w x v: the inertial
+///                                        acceleration of the reference point, along B),
+///   wdot_x, wdot_y, wdot_z              (tangential field -w_dot x rho).
+/// w, v, w_dot, v_dot are the body's U and U_dot (first six entries). v_dot and w_dot come out
+/// of the same evaluation (docs/theory.md 5.3: fixed-point iteration).
 struct GeometricStiffnessSpec {
   bool present = false;
   bool from_fe = false;                ///< compute from FE beam elements
-  std::vector<Eigen::MatrixXd> cases;  ///< 9 of (N x N) when given directly
+  /// kGeometricLoadCases.size() (12) of (N x N) when given directly (missing cases are zero);
+  /// Compile() also accepts the first 9 only (wdot cases zero).
+  std::vector<Eigen::MatrixXd> cases;
 };
 
 struct FlexibleSpec {
@@ -314,8 +320,9 @@ struct ModelSpec {
 /// Names of the six hinge coordinates, in storage order.
 inline const std::array<const char*, 6> kHingeCoordinateNames = {"theta1", "theta2", "theta3",
                                                                  "x", "y", "z"};
-inline const std::array<const char*, 9> kGeometricLoadCases = {
-    "W_xx", "W_yy", "W_zz", "W_xy", "W_xz", "W_yz", "a_x", "a_y", "a_z"};
+inline const std::array<const char*, 12> kGeometricLoadCases = {
+    "W_xx", "W_yy", "W_zz", "W_xy", "W_xz", "W_yz", "a_x",
+    "a_y",  "a_z",  "wdot_x", "wdot_y", "wdot_z"};
 /// Name of the ground in hinge points.
 inline constexpr const char* kInertialBodyName = "inertial";
 

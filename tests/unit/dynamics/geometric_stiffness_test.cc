@@ -5,13 +5,17 @@
 //    branched tree;
 //  * frame invariance: rotating the whole FE model and the load field by the same rotation must
 //    leave the modal geometric stiffness unchanged;
-//  * two code paths: the per-element modal projection vs Phi^T (assembled K_geo) Phi.
+//  * two code paths: the per-element modal projection vs Phi^T (assembled K_geo) Phi;
+//  * angular acceleration cases (wdot_*): hand statics of a beam offset from the body origin,
+//    whose axial body force -(w_dot x rho)_x = w_dot_z d_y - w_dot_y d_z per unit mass is
+//    uniform, so the element force is mu f_x (L - x_mid) (consistent and lumped mass alike).
 #include "core/dynamics/geometric_stiffness.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <string>
 
 #include "core/dynamics/beam_fe.h"
 
@@ -144,7 +148,7 @@ TEST(GeometricStiffnessTest, AxialForcesOnBranchedTree) {
 TEST(GeometricStiffnessTest, ModalProjectionMatchesAssembledMatrix) {
   const FiniteElementSpec fe = UniformBeam(false, 6, 5).fe;
   const std::vector<Eigen::MatrixXd> cases = CalcGeometricStiffnessFromBeams(fe);
-  ASSERT_EQ(cases.size(), 9u);
+  ASSERT_EQ(cases.size(), 12u);
   Eigen::Matrix3d E = Eigen::Matrix3d::Zero();
   E(0, 0) = 1.0;
   const Eigen::MatrixXd K =
@@ -178,15 +182,100 @@ TEST(GeometricStiffnessTest, FrameInvariance) {
   W << -2.0, 0.3, 0.1, 0.3, -1.5, -0.2, 0.1, -0.2, -0.7;
   const Eigen::Vector3d a(0.4, -1.1, 0.6);
   auto combine = [](const std::vector<Eigen::MatrixXd>& c, const Eigen::Matrix3d& W,
-                    const Eigen::Vector3d& a) {
+                    const Eigen::Vector3d& a, const Eigen::Vector3d& w_dot) {
     return Eigen::MatrixXd(W(0, 0) * c[0] + W(1, 1) * c[1] + W(2, 2) * c[2] + W(0, 1) * c[3] +
                            W(0, 2) * c[4] + W(1, 2) * c[5] + a(0) * c[6] + a(1) * c[7] +
-                           a(2) * c[8]);
+                           a(2) * c[8] + w_dot(0) * c[9] + w_dot(1) * c[10] +
+                           w_dot(2) * c[11]);
   };
-  const Eigen::MatrixXd K0 = combine(c0, W, a);
-  const Eigen::MatrixXd K1 = combine(c1, R * W * R.transpose(), R * a);
+  const Eigen::MatrixXd K0 = combine(c0, W, a, Eigen::Vector3d::Zero());
+  const Eigen::MatrixXd K1 = combine(c1, R * W * R.transpose(), R * a, Eigen::Vector3d::Zero());
   EXPECT_LT((K0 - K1).norm(), 1e-10 * K0.norm());
   EXPECT_GT(K0.norm(), 1e-2);
+  // w_dot transforms as R w_dot (the beam above passes through the origin, where these cases
+  // vanish; the offset beam's are compared below).
+  const Eigen::Vector3d w_dot(0.3, -0.8, 0.5);
+  const Eigen::MatrixXd J0 = combine(c0, W, a, w_dot);
+  const Eigen::MatrixXd J1 = combine(c1, R * W * R.transpose(), R * a, R * w_dot);
+  EXPECT_LT((J0 - J1).norm(), 1e-10 * J0.norm());
+}
+
+BeamFeModel OffsetBeam(bool lumped, const Eigen::Vector3d& root) {
+  BeamSection s;
+  s.length = 2.0;
+  s.mass_per_length = 1.5;
+  s.EA = 1e6;
+  s.EI_y = 50;
+  s.EI_z = 20;
+  s.GJ = 30;
+  s.polar_inertia_per_length = 0.01;
+  s.num_elements = 8;
+  BeamFeOptions o;
+  o.num_modes = 4;
+  o.lumped = lumped;
+  o.root_position_B = root;
+  return MakeCantileverBeam({s}, o);
+}
+
+TEST(GeometricStiffnessTest, AngularAccelerationAxialForcesByStatics) {
+  const int n = 8;
+  const double mu = 1.5, L = 2.0, h = L / n;
+  const Eigen::Vector3d root(0.3, 0.7, -0.4);  // beam from root to root + L e_x
+  const Eigen::Vector3d w_dot(0.9, -1.3, 2.1);  // rad/s^2
+  const Eigen::Matrix3d E = (Eigen::Matrix3d() << 0, -w_dot.z(), w_dot.y(),  //
+                             w_dot.z(), 0, -w_dot.x(),                        //
+                             -w_dot.y(), w_dot.x(), 0).finished();            // skew(w_dot)
+  // f = -w_dot x rho; its x component at rho = (x, d_y, d_z) is w_dot_z d_y - w_dot_y d_z.
+  const double f_x = w_dot.z() * root.y() - w_dot.y() * root.z();
+  for (bool lumped : {true, false}) {
+    const FiniteElementSpec fe = OffsetBeam(lumped, root).fe;
+    const Eigen::VectorXd P = CalcBeamAxialForces(fe, E, Eigen::Vector3d::Zero());
+    ASSERT_EQ(P.size(), n);
+    for (int e = 0; e < n; ++e) {
+      // Outboard mass of element e: mu (L - x_{e+1}) + half of the next element's node share;
+      // both mass matrices give mu (L - x_mid) for a uniform field.
+      const double ref = mu * f_x * (L - (e + 0.5) * h);
+      EXPECT_NEAR(P(e), ref, 1e-12 * std::abs(mu * f_x * L)) << lumped << " element " << e;
+    }
+    EXPECT_GT(P(0), 1.0);  // tension: the field pulls toward the tip
+  }
+}
+
+TEST(GeometricStiffnessTest, AngularAccelerationCasesOfOffsetBeam) {
+  // For a straight beam along x through (x, d_y, d_z) only the axial field counts, and that of
+  // wdot_z is d_y (f_x = +d_y), of wdot_y -d_z, of wdot_x 0, against -1 for a_x:
+  //   K_wdot_x = 0, K_wdot_y = d_z K_a_x, K_wdot_z = -d_y K_a_x.
+  const Eigen::Vector3d root(0.3, 0.7, -0.4);
+  const std::vector<Eigen::MatrixXd> cases =
+      CalcGeometricStiffnessFromBeams(OffsetBeam(false, root).fe);
+  ASSERT_EQ(cases.size(), kGeometricLoadCases.size());
+  ASSERT_EQ(std::string(kGeometricLoadCases[9]), "wdot_x");
+  const Eigen::MatrixXd& Ka = cases[6];
+  EXPECT_GT(Ka.norm(), 1e-2);
+  EXPECT_LT(cases[9].norm(), 1e-12 * Ka.norm());
+  EXPECT_LT((cases[10] - root.z() * Ka).norm(), 1e-12 * Ka.norm());
+  EXPECT_LT((cases[11] + root.y() * Ka).norm(), 1e-12 * Ka.norm());
+  for (int c = 9; c < 12; ++c) EXPECT_LT((cases[c] - cases[c].transpose()).norm(), 1e-14);
+  // Frame invariance of the offset beam under w_dot (axial vector: R w_dot).
+  const FiniteElementSpec fe = OffsetBeam(false, root).fe;
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(-1.1, Eigen::Vector3d(0.2, -1, 0.7).normalized()).toRotationMatrix();
+  FiniteElementSpec rot = fe;
+  const int n_nodes = static_cast<int>(fe.node_positions_B.rows());
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(6 * n_nodes, 6 * n_nodes);
+  for (int i = 0; i < 2 * n_nodes; ++i) T.block<3, 3>(3 * i, 3 * i) = R;
+  rot.node_positions_B = fe.node_positions_B * R.transpose();
+  rot.mass_matrix = T * fe.mass_matrix * T.transpose();
+  rot.mode_shapes = T * fe.mode_shapes;
+  const std::vector<Eigen::MatrixXd> rc = CalcGeometricStiffnessFromBeams(rot);
+  const Eigen::Vector3d w_dot(0.3, -0.8, 0.5), w_dot_rot = R * w_dot;
+  Eigen::MatrixXd J0 = Eigen::MatrixXd::Zero(4, 4), J1 = J0;
+  for (int i = 0; i < 3; ++i) {
+    J0 += w_dot(i) * cases[9 + i];
+    J1 += w_dot_rot(i) * rc[9 + i];
+  }
+  EXPECT_GT(J0.norm(), 1e-2);
+  EXPECT_LT((J0 - J1).norm(), 1e-10 * J0.norm());
 }
 
 }  // namespace

@@ -122,10 +122,11 @@ TEST(ModelFileTest, ReadsGoodSpacecraftModalIntegralBody) {
   const GeometricStiffnessSpec& g = flex.geometric_stiffness;
   EXPECT_TRUE(g.present);
   EXPECT_FALSE(g.from_fe);
-  ASSERT_EQ(g.cases.size(), 9u);
+  ASSERT_EQ(g.cases.size(), 12u);  // kGeometricLoadCases; wdot_* omitted -> 0
   EXPECT_EQ(g.cases[0](1, 1), 0.2);                  // W_xx
   EXPECT_EQ(g.cases[8](0, 1), 0.01);                 // a_z
   EXPECT_EQ(g.cases[4], Eigen::MatrixXd::Zero(2, 2));  // W_xz omitted -> 0
+  EXPECT_EQ(g.cases[11], Eigen::MatrixXd::Zero(2, 2));  // wdot_z omitted -> 0
   EXPECT_EQ(flex.xi0, Eigen::Vector2d(0.001, 0));
   EXPECT_EQ(flex.xi_dot0, Eigen::Vector2d(0, -0.002));
 }
@@ -397,6 +398,25 @@ TEST(ModelFileTest, RoundTripOfEverySample) {
     test::ExpectSameSpec(first, second);
   }
   EXPECT_GT(count, 0);
+}
+
+TEST(ModelFileTest, AngularAccelerationGeometricCasesRoundTrip) {
+  // The wdot_* cases (docs/model-format.md "geometric_stiffness") are written by name and read
+  // back; the file of good_spacecraft.yaml, which predates them, has them zero.
+  ModelSpec first = ReadGood("good_spacecraft.yaml");
+  GeometricStiffnessSpec& g = first.bodies[1].flexible->geometric_stiffness;
+  ASSERT_EQ(g.cases.size(), 12u);
+  EXPECT_TRUE(g.cases[10].isZero(0.0));
+  g.cases[10] = (Eigen::Matrix2d() << 0.3, -0.05, -0.05, 0.7).finished();  // wdot_y
+  const std::string path = test::ScratchPath("roundtrip_wdot.yaml");
+  std::string error;
+  ASSERT_TRUE(WriteModelFile(first, path, &error)) << error;
+  EXPECT_NE(FormatModelText(first).find("wdot_y"), std::string::npos);
+  Diagnostics diagnostics;
+  const ModelSpec second = ReadModelFile(path, &diagnostics);
+  EXPECT_EQ(diagnostics.items().size(), 0u) << diagnostics.FormatAll();
+  EXPECT_EQ(second.bodies[1].flexible->geometric_stiffness.cases[10], g.cases[10]);
+  test::ExpectSameSpec(first, second);
 }
 
 TEST(ModelFileTest, RoundTripDetectsAChange) {
