@@ -25,9 +25,27 @@ flexdyn_add_test_kind(validation)
 if(FLEXDYN_BUILD_BENCH)
   find_package(benchmark QUIET)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cc)
+  # The Simbody peer benchmark is optional (CI has no Simbody): its own executable, own main().
+  set(simbody_bench_source ${CMAKE_CURRENT_SOURCE_DIR}/bench/simbody_chain_bench.cc)
+  list(REMOVE_ITEM bench_sources ${simbody_bench_source})
   if(benchmark_FOUND AND bench_sources)
     add_executable(flexdyn_bench ${bench_sources})
     target_link_libraries(flexdyn_bench PRIVATE flexdyn_core benchmark::benchmark benchmark::benchmark_main)
+  endif()
+  find_package(Simbody QUIET)
+  if(benchmark_FOUND AND Simbody_FOUND AND EXISTS ${simbody_bench_source})
+    add_executable(flexdyn_simbody_bench ${simbody_bench_source})
+    target_include_directories(flexdyn_simbody_bench SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+    target_link_libraries(flexdyn_simbody_bench PRIVATE flexdyn_core ${Simbody_LIBRARIES}
+                          benchmark::benchmark)
+    # SimTK class layouts depend on NDEBUG (CacheEntryInfo in SimTKcommon/internal/StateImpl.h), so
+    # this file must match the library: Debian's libsimbody3.7 is built without NDEBUG (its
+    # libSimTKcommon exports CacheEntryInfo::validatePrerequisiteVersions); a mismatch crashes in
+    # realizeTopology(). Turn ON for an upstream CMAKE_BUILD_TYPE=Release Simbody.
+    option(FLEXDYN_SIMBODY_NDEBUG "The Simbody found was built with -DNDEBUG" OFF)
+    if(NOT FLEXDYN_SIMBODY_NDEBUG)
+      target_compile_options(flexdyn_simbody_bench PRIVATE -UNDEBUG)
+    endif()
   endif()
 endif()
 
