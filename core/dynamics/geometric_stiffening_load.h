@@ -2,8 +2,9 @@
 // The acceleration-dependent part of the geometric stiffening load (beyond CR-144020;
 // docs/theory.md 5.3). A body with geometric stiffness gets the generalized elastic force
 // -sum_c load_c K_c xi (GeometricStiffnessSpec). The load of the centripetal cases (w) and the
-// transport part w x v of the a cases are known before the constraint solve and enter {G} in
-// CalcBodyForces; the reference point's v_dot (a cases) and w_dot (wdot cases) are unknowns of
+// known part w x v - g_B of the a cases (g_B: uniform gravity along B, body force g_B - A(rho))
+// are known before the constraint solve and enter {G} in CalcBodyForces; the reference point's
+// v_dot (a cases) and w_dot (wdot cases) are unknowns of
 // the same solve:
 //   -sum_c load_c(U_dot) K_c xi = -P(xi) [w_dot; v_dot],   P = [K_wdot,i xi | K_a,i xi]  (N x 6)
 // an unsymmetric addition to [m] that the symmetric constraint solver cannot take. It is solved

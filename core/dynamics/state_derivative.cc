@@ -126,12 +126,14 @@ void CalcBodyForces(const Body& body, bool geometric_stiffening, BodyWork* bw) {
   elastic.noalias() = body.stiffness * bw->xi;
   elastic.noalias() += body.damping * bw->xi_dot;
   if (geometric_stiffening && !body.geometric_stiffness.empty()) {
-    // Inertial loading of the body known before the constraint solve: centripetal field -W rho
-    // with W = w w^T - |w|^2 I, and the transport part -(w x v) of the reference point's
-    // acceleration. Its v_dot and w_dot parts (cases 6..11) follow the solve
-    // (CalcAccelerationDependentStiffening).
+    // Loading of the body known before the constraint solve: centripetal field -W rho with
+    // W = w w^T - |w|^2 I, and the uniform field g_B - (w x v): uniform gravity (g_B = R_NB^T g)
+    // less the transport part of the reference point's acceleration (docs/theory.md 5.3). Its
+    // v_dot and w_dot parts (cases 6..11) follow the solve (CalcAccelerationDependentStiffening).
+    // Central-body gravity does not load it: N falls freely with the reference orbit.
     const Eigen::Matrix3d W = w * w.transpose() - w.squaredNorm() * Eigen::Matrix3d::Identity();
-    const Eigen::Vector3d a = w.cross(v);
+    Eigen::Vector3d a = w.cross(v);
+    if (environment.uniform_gravity) a -= bw->R_NB.transpose() * environment.g_N;
     const double load[9] = {W(0, 0), W(1, 1), W(2, 2), W(0, 1), W(0, 2), W(1, 2),
                             a(0),    a(1),    a(2)};
     for (int c = 0; c < 9; ++c)
@@ -161,7 +163,7 @@ bool CalcMassMatricesAndForces(const Model& model, double t, Workspace* ws, Eval
                         std::to_string(t) + " (modal amplitudes too large for the linear model?)";
       return false;
     }
-    CalcBodyForces(body, model.options().geometric_stiffening, &bw);
+    CalcBodyForces(body, model.options().geometric_stiffening, model.environment(), &bw);
   }
   return true;
 }

@@ -17,6 +17,7 @@
 //    gamma = int (L - x) phi'^2 dx / int phi^2 dx of the exact first Euler-Bernoulli mode
 //    (quadrature here), omega_0 = 1.87510^2 sqrt(EI / (mu L^4)) (Blevins 1979, table 8-1).
 //  * --conventional: the unstressed omega_0 of the FE model (its first modal frequency).
+// The second test hangs the beam from a fixed base under uniform gravity (equivalence principle).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -117,9 +118,9 @@ double MeasuredFrequency(const std::vector<double>& t, const std::vector<double>
   return 2.0 * M_PI * (crossings.size() - 1) / (crossings.back() - crossings.front());
 }
 
-// Side files by `flexdyn-cli make-beam` (the same MakeCantileverBeam as Beam()).
-std::string MakeBeamFiles() {
-  const std::string dir = ScratchPath("accelerated_beam");
+// Side files by `flexdyn-cli make-beam` (the same MakeCantileverBeam as Beam()) in <scratch>/<name>.
+std::string MakeBeamFiles(const std::string& name) {
+  const std::string dir = ScratchPath(name);
   std::filesystem::remove_all(dir);
   std::ostringstream args;
   args.precision(17);
@@ -131,7 +132,10 @@ std::string MakeBeamFiles() {
   return dir + "/";
 }
 
-std::string ModelText(const std::string& d, double a, const Eigen::VectorXd& xi0) {
+// The beam of MakeBeamFiles, released from xi0, on a base hinge `hinge` (YAML lines after
+// "  - name: base"), with `extra` top-level lines (environment).
+std::string ModelText(const std::string& d, const Eigen::VectorXd& xi0, const std::string& hinge,
+                      const std::string& extra = "") {
   std::ostringstream m;
   m.precision(17);
   m << "flexdyn_model: 1\nname: accelerated_beam\n"
@@ -148,11 +152,18 @@ std::string ModelText(const std::string& d, double a, const Eigen::VectorXd& xi0
     << "      geometric_stiffness: {from_fe: true}\n"
     << "      initial: {xi: [";
   for (int i = 0; i < xi0.size(); ++i) m << (i ? ", " : "") << xi0(i);
-  m << "]}\n"
-    << "hinges:\n  - name: base\n    p: {body: inertial}\n    q: {body: beam, fe_node: 0}\n"
+  m << "]}\n" << extra << "hinges:\n  - name: base\n" << hinge;
+  return m.str();
+}
+
+// Base translating along x as x = a t^2 / 2.
+std::string ModelText(const std::string& d, double a, const Eigen::VectorXd& xi0) {
+  std::ostringstream h;
+  h.precision(17);
+  h << "    p: {body: inertial}\n    q: {body: beam, fe_node: 0}\n"
     << "    coordinates:\n      x: {prescribed: {type: polynomial, coefficients: [0, 0, "
     << 0.5 * a << "]}}\n";
-  return m.str();
+  return ModelText(d, xi0, h.str());
 }
 
 // Lowest undamped natural frequency (rad/s) printed by `flexdyn-cli eig MODEL`.
@@ -174,7 +185,7 @@ double LowestEigFrequency(const std::string& model_path) {
 
 TEST(AcceleratedBeam, AxialAccelerationStiffensInTensionSoftensInCompression) {
   const dynamics::BeamFeModel beam = Beam();
-  const std::string dir = MakeBeamFiles();
+  const std::string dir = MakeBeamFiles("accelerated_beam");
   const double w0 = beam.frequencies(0);
   const double w0_exact = kBetaL * kBetaL * std::sqrt(kEIz / (kMu * std::pow(kL, 4)));
   const double gamma = RayleighGamma();
@@ -222,6 +233,61 @@ TEST(AcceleratedBeam, AxialAccelerationStiffensInTensionSoftensInCompression) {
       EXPECT_LT(w_sim, 0.9 * w0);  // clearly softened
     }
   }
+}
+
+// Equivalence principle: the same beam clamped to a fixed base (all hinge coordinates locked)
+// under `environment: uniform_gravity` hangs in the body force g_B per unit mass, the field of
+// the base accelerating with a = -g_B in free space: it must stiffen exactly like the
+// accelerated beam with a = -3 (tension). Reference: the same modal eigenproblem
+// (K_modal + a K_a) q = omega^2 q with a = -3 (hand statics, Eigen) as the test above, and that
+// test's simulated accelerated beam. Two poses: beam along +x_N with g = +3 e_x, and beam turned
+// by 180 deg about z (along -x_N) with g = -3 e_x, where g_B = R_NB^T g = +3 e_x only if gravity
+// is taken along B (g_N along B would compress the beam at a = +3, next to buckling).
+// --conventional: the unstressed omega_0.
+TEST(AcceleratedBeam, HangingBeamUnderUniformGravityStiffensLikeAcceleratedBase) {
+  const dynamics::BeamFeModel beam = Beam();
+  const std::string dir = MakeBeamFiles("hanging_beam");
+  const double w0 = beam.frequencies(0);
+  constexpr double kG = 3.0;  // m/s^2
+  Eigen::VectorXd q1;
+  const double w_modal = std::sqrt(ModalReference(beam, -kG, &q1)(0));
+  const Eigen::VectorXd xi0 = 0.01 * q1 / q1.cwiseAbs().maxCoeff();
+
+  // The accelerated base, a = -3 (the existing test's tension case).
+  const std::string accel_model = ScratchPath("hanging_beam_accelerated.yaml");
+  std::ofstream(accel_model) << ModelText(dir, -kG, xi0);
+  const io::ResultsTable ra = SimulateFile(accel_model, "hanging_beam_accelerated");
+  ASSERT_GT(ra.num_rows(), 3000);
+  const double w_accel = MeasuredFrequency(ra.column("t"), ra.column("body.beam.xi1"));
+
+  const std::string fixed = "    p: {body: inertial}\n    q: {body: beam, fe_node: 0}\n";
+  const std::string hanging_model = ScratchPath("hanging_beam.yaml");
+  std::ofstream(hanging_model) << ModelText(dir, xi0, fixed,
+                                            "environment: {uniform_gravity: [3, 0, 0]}\n");
+  const io::ResultsTable r = SimulateFile(hanging_model, "hanging_beam");
+  const io::ResultsTable c = SimulateFile(hanging_model, "hanging_beam_conv", "--conventional");
+  ASSERT_GT(r.num_rows(), 3000);
+  ASSERT_GT(c.num_rows(), 3000);
+  const double w_sim = MeasuredFrequency(r.column("t"), r.column("body.beam.xi1"));
+  const double w_conv = MeasuredFrequency(c.column("t"), c.column("body.beam.xi1"));
+  const double w_eig = LowestEigFrequency(hanging_model);
+
+  const std::string turned = "    p: {body: inertial, misalignment: {sequence: \"123\", angles: "
+                             "[0, 0, 180 deg]}}\n    q: {body: beam, fe_node: 0}\n";
+  const std::string turned_model = ScratchPath("hanging_beam_turned.yaml");
+  std::ofstream(turned_model) << ModelText(dir, xi0, turned,
+                                           "environment: {uniform_gravity: [-3, 0, 0]}\n");
+  const double w_eig_turned = LowestEigFrequency(turned_model);
+  std::printf("hanging beam, g = %.1f m/s^2: simulated %.8f, eig %.8f, eig turned %.8f; "
+              "accelerated base a = -%.1f simulated %.8f; modal reference %.8f rad/s; "
+              "--conventional %.8f (omega_0 %.8f)\n",
+              kG, w_sim, w_eig, w_eig_turned, kG, w_accel, w_modal, w_conv, w0);
+  EXPECT_NEAR(w_eig / w_modal, 1.0, 1e-6);
+  EXPECT_NEAR(w_eig_turned / w_modal, 1.0, 1e-6);
+  EXPECT_NEAR(w_sim / w_modal, 1.0, 2e-5);
+  EXPECT_NEAR(w_sim / w_accel, 1.0, 2e-5);
+  EXPECT_NEAR(w_conv / w0, 1.0, 2e-5);
+  EXPECT_GT(w_sim, 1.3 * w0);  // clearly stiffened
 }
 
 }  // namespace
