@@ -243,10 +243,25 @@ void AddJointSpaceToFlexibleParent(const Eigen::MatrixXd& b_parent, const Mat6& 
   AddJointSpaceForce(child, A, *th, js.X, parent);
 }
 
-// Skew(r) m and m Skew(r) for a 3 x 3 m, by cross products (18 instead of 27 multiplications).
-Eigen::Matrix3d SkewTimes(const Eigen::Vector3d& r, const Eigen::Matrix3d& m) {
+// Skew(r) m for a 3 x 3 m, column by column r x m_j (18 instead of 27 multiplications).
+inline Eigen::Matrix3d SkewTimes(const Eigen::Vector3d& r, const Eigen::Matrix3d& m) {
   Eigen::Matrix3d out;
-  for (int j = 0; j < 3; ++j) out.col(j) = r.cross(m.col(j));
+  for (int j = 0; j < 3; ++j) {
+    out(0, j) = r(1) * m(2, j) - r(2) * m(1, j);
+    out(1, j) = r(2) * m(0, j) - r(0) * m(2, j);
+    out(2, j) = r(0) * m(1, j) - r(1) * m(0, j);
+  }
+  return out;
+}
+
+// m Skew(r) = -(Skew(r) m^T)^T, row by row.
+inline Eigen::Matrix3d TimesSkew(const Eigen::Matrix3d& m, const Eigen::Vector3d& r) {
+  Eigen::Matrix3d out;
+  for (int i = 0; i < 3; ++i) {
+    out(i, 0) = m(i, 1) * r(2) - m(i, 2) * r(1);
+    out(i, 1) = m(i, 2) * r(0) - m(i, 0) * r(2);
+    out(i, 2) = m(i, 0) * r(1) - m(i, 1) * r(0);
+  }
   return out;
 }
 
@@ -287,7 +302,7 @@ void AddJointSpaceToRigidParent(const Eigen::MatrixXd& b_parent, const Mat6& A,
   AE.noalias() = A.bottomRightCorner<3, 3>() * E;
   B22.noalias() = E.transpose() * AE;
   // T^T B T = [B11 + Q + Q^T - Skew(r) P, .; B21 - P, B22], P = B22 Skew(r), Q = Skew(r) B21.
-  const Mat3 P = -SkewTimes(r, B22.transpose()).transpose();  // B22 Skew(r)
+  const Mat3 P = TimesSkew(B22, r);
   const Mat3 Q = SkewTimes(r, B21);
   Eigen::Map<Mat6> M(parent->M.data());
   M.topLeftCorner<3, 3>() += B11 + Q + Q.transpose() - SkewTimes(r, P);

@@ -39,10 +39,22 @@ void PointInInertial(const BodyWork* body, const Eigen::Matrix3d& R_BP, const Ei
   if (body == nullptr) {
     *R_NP = R_BP;
     *p_NP = rho;
-  } else {
-    *R_NP = body->R_NB * R_BP;
-    *p_NP = body->p_NB_N + body->R_NB * rho;
+    return;
   }
+  // A point triad aligned with its body (the usual case): R_NP = R_NB without the product.
+  if (R_BP.isIdentity(0.0)) {
+    *R_NP = body->R_NB;
+  } else {
+    R_NP->noalias() = body->R_NB * R_BP;
+  }
+  *p_NP = body->p_NB_N;
+  if (!rho.isZero(0.0)) p_NP->noalias() += body->R_NB * rho;
+}
+
+// R_NB of a child body from its point frame: R_NQ R_BQ^T, without the product for R_BQ = I.
+Eigen::Matrix3d ChildAttitude(const Eigen::Matrix3d& R_NQ, const Eigen::Matrix3d& R_BQ) {
+  if (R_BQ.isIdentity(0.0)) return R_NQ;
+  return R_NQ * R_BQ.transpose();
 }
 
 // Angular velocity and velocity of a point frame, in the point frame (II-78).
@@ -139,14 +151,14 @@ void UpdatePositions(const Model& model, double t, const Eigen::VectorXd& q, Wor
       R_NQ = R_NP * hw.R_PQ;
       p_NQ = p_NP + R_NP * hw.coords.delta;
       BodyWork& child = ws->bodies[hinge.q.body];
-      child.R_NB = R_NQ * hw.R_BQ.transpose();
+      child.R_NB = ChildAttitude(R_NQ, hw.R_BQ);
       child.p_NB_N = p_NQ - child.R_NB * hw.rho_q;
     } else {
       PointInInertial(BodyOf(hinge.q.body, ws), hw.R_BQ, hw.rho_q, &R_NQ, &p_NQ);
       R_NP = R_NQ * hw.R_PQ.transpose();
       p_NP = p_NQ - R_NP * hw.coords.delta;
       BodyWork& child = ws->bodies[hinge.p.body];
-      child.R_NB = R_NP * hw.R_BP.transpose();
+      child.R_NB = ChildAttitude(R_NP, hw.R_BP);
       child.p_NB_N = p_NP - child.R_NB * hw.rho_p;
     }
   }

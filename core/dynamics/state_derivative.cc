@@ -88,10 +88,17 @@ bool CalcHingeTerms(const Model& model, double t, Workspace* ws, EvalStatus* sta
     }
     const BodyWork* bp = hinge.p.body >= 0 ? &ws->bodies[hinge.p.body] : nullptr;
     const BodyWork& bq = ws->bodies[hinge.q.body];
+    // Between rigid bodies the velocity product needs no [b_dot] matrices.
+    const bool rigid_pair = bq.xi.size() == 0 && (bp == nullptr || bp->xi.size() == 0);
     kinematics::CalcHingeCoefficients(hinge, hw.coords, hw.rotation, hw.rates,
                                       bp ? bp->xi : NoModes(),
-                                      bp ? bp->xi_dot : NoModes(), bq.xi, bq.xi_dot, true,
+                                      bp ? bp->xi_dot : NoModes(), bq.xi, bq.xi_dot, !rigid_pair,
                                       &hw.coeff);
+    if (rigid_pair) {
+      hw.velocity_product = kinematics::CalcRigidHingeVelocityProduct(
+          hinge, hw.rotation, hw.rates, bp != nullptr ? &bp->U : nullptr, bq.U);
+      continue;
+    }
     hw.velocity_product.setZero();
     AddCoefficientProduct(hw.coeff.b_dot_q, bq.U, &hw.velocity_product);
     if (bp != nullptr) AddCoefficientProduct(hw.coeff.b_dot_p, bp->U, &hw.velocity_product);
@@ -102,7 +109,10 @@ bool CalcHingeTerms(const Model& model, double t, Workspace* ws, EvalStatus* sta
 // Body force vector {G} of CR-144020 eq. II-85 without the constraint forces:
 // elastic and damping forces, [Omega~][m]{U}, the deformation inertial forces II-90..II-97,
 // geometric stiffening (beyond the report). External forces arrive with sensors/actuators.
-void CalcBodyForces(const Body& body, bool geometric_stiffening, BodyWork* bw) {
+// `environment`: its uniform gravity loads the geometric stiffening (the gravity force itself
+// is added by AddEnvironmentForces).
+void CalcBodyForces(const Body& body, bool geometric_stiffening, const Environment& environment,
+                    BodyWork* bw) {
   const int n = body.num_modes;
   const Eigen::Vector3d w = bw->U.head<3>();
   const Eigen::Vector3d v = bw->U.segment<3>(3);
@@ -224,10 +234,18 @@ void AssembleStateDerivative(const Model& model, Workspace* ws, Eigen::VectorXd*
     const HingeWork& hw = ws->hinges[k];
     const BodyWork* bp = hinge.p.body >= 0 ? &ws->bodies[hinge.p.body] : nullptr;
     const BodyWork& bq = ws->bodies[hinge.q.body];
-    // Relative accelerations: d/dt (b_p U_m + b_q U_n).
+    // Relative accelerations d/dt (b_p U_m + b_q U_n): all rows for a quaternion hinge, else
+    // only the free rows (one for a revolute).
     Vector6d beta_ddot = hw.velocity_product;
-    AddCoefficientProduct(hw.coeff.b_q, bq.U_dot, &beta_ddot);
-    if (bp != nullptr) AddCoefficientProduct(hw.coeff.b_p, bp->U_dot, &beta_ddot);
+    if (hinge.quaternion) {
+      AddCoefficientProduct(hw.coeff.b_q, bq.U_dot, &beta_ddot);
+      if (bp != nullptr) AddCoefficientProduct(hw.coeff.b_p, bp->U_dot, &beta_ddot);
+    } else {
+      for (int c : hinge.free_coords) {
+        beta_ddot(c) += hw.coeff.b_q.row(c).dot(bq.U_dot);
+        if (bp != nullptr) beta_ddot(c) += hw.coeff.b_p.row(c).dot(bp->U_dot);
+      }
+    }
     int qs = hinge.q_offset;
     int us = hinge.u_offset;
     if (hinge.quaternion) {

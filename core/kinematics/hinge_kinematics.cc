@@ -167,6 +167,21 @@ Rated3 ElementaryRotationRated(int axis, const Eigen::Matrix3d& E, double rate) 
   return r;
 }
 
+// [pi_dot] (C-16) of an Euler hinge: the rate of [pi]'s columns (R2 R3)^T e_a1, R3^T e_a2, e_a3.
+Eigen::Matrix3d CalcPiDot(const Hinge& hinge, const HingeRotationTerms& rotation,
+                          const Eigen::Vector3d& theta_dot) {
+  const std::array<int, 3> a = SequenceAxes(hinge.sequence);
+  const Eigen::Matrix3d& R2 = rotation.R2;
+  const Eigen::Matrix3d& R3 = rotation.R3;
+  const Rated3 E2 = ElementaryRotationRated(a[1], R2, theta_dot(1));
+  const Rated3 E3 = ElementaryRotationRated(a[2], R3, theta_dot(2));
+  Eigen::Matrix3d pi_dot;
+  pi_dot.col(0) = (E2.rate.row(a[0]) * R3 + R2.row(a[0]) * E3.rate).transpose();
+  pi_dot.col(1) = E3.rate.row(a[1]).transpose();
+  pi_dot.col(2).setZero();
+  return pi_dot;
+}
+
 // R_PQ (B-6, or the quaternion's rotation) with its rate R_PQ Skew(w_PQ_Q), and the
 // rotational-rate map M = pi^-1 of II-82 (B-14; I for quaternion hinges) with its rate
 // -pi^-1 pi_dot pi^-1 (C-16), from the rotation terms of CalcHingeRotationTerms.
@@ -183,19 +198,10 @@ void HingeRotationAndRateMap(const Hinge& hinge, const HingeRotationTerms& rotat
   }
   *M = Constant(rotation.pi_inv);
   if (!with_rates) return;
-  const std::array<int, 3> a = SequenceAxes(hinge.sequence);
-  const Eigen::Matrix3d& R2 = rotation.R2;
-  const Eigen::Matrix3d& R3 = rotation.R3;
   const Eigen::Vector3d& theta_dot = rates.rot;
   R_PQ->rate.noalias() = R_PQ->value * Skew<double>(rotation.pi * theta_dot);  // w_PQ_Q
   R_PQ->constant = false;
-  const Rated3 E2 = ElementaryRotationRated(a[1], R2, theta_dot(1));
-  const Rated3 E3 = ElementaryRotationRated(a[2], R3, theta_dot(2));
-  Eigen::Matrix3d pi_dot;
-  pi_dot.col(0) = (E2.rate.row(a[0]) * R3 + R2.row(a[0]) * E3.rate).transpose();
-  pi_dot.col(1) = E3.rate.row(a[1]).transpose();
-  pi_dot.col(2).setZero();
-  M->rate.noalias() = -M->value * pi_dot * M->value;
+  M->rate.noalias() = -M->value * CalcPiDot(hinge, rotation, theta_dot) * M->value;
   M->constant = false;
 }
 
@@ -230,6 +236,59 @@ void SetModalBlock(int row, const Rated3& m1, const Eigen::MatrixXd& K1, const R
   if (m2 != nullptr) d_rows.noalias() += m2->rate * *K2;
 }
 
+// A * B without the product when either factor is exactly I (a point triad aligned with its
+// body): the same values, bit for bit.
+Eigen::Matrix3d ProductOrCopy(const Eigen::Matrix3d& a, bool a_identity, const Eigen::Matrix3d& b,
+                              bool b_identity) {
+  if (a_identity) return b;
+  if (b_identity) return a;
+  return a * b;
+}
+
+// The blocks of Coefficients (below) for two rigid bodies (or the inertial frame on the p side)
+// without rates: constant point triads and positions, plain 3 x 3 products.
+void RigidCoefficients(const Hinge& hinge, const HingeCoordinates& coords,
+                       const HingeRotationTerms& rotation, HingeCoefficients* out) {
+  out->b_p.resize(6, 6);
+  out->b_q.resize(6, 6);
+  const Eigen::Matrix3d& R_PQ = rotation.R_PQ;
+  const Eigen::Matrix3d R_QB = hinge.q.R_BP0.transpose();
+  const bool q_aligned = hinge.q.R_BP0 == Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d C = ProductOrCopy(R_PQ, false, R_QB, q_aligned);
+  if (hinge.quaternion) {
+    out->b_q.block<3, 3>(0, 0) = R_QB;
+  } else {
+    out->b_q.block<3, 3>(0, 0) = ProductOrCopy(rotation.pi_inv, false, R_QB, q_aligned);
+  }
+  out->b_q.block<3, 3>(0, 3).setZero();
+  if (hinge.q.r_B.isZero(0.0)) {
+    out->b_q.block<3, 3>(3, 0).setZero();
+  } else {
+    out->b_q.block<3, 3>(3, 0).noalias() = -(C * Skew<double>(hinge.q.r_B));
+  }
+  out->b_q.block<3, 3>(3, 3) = C;
+  if (hinge.p.body < 0) {  // the inertial frame does not move
+    out->b_p.setZero();
+    return;
+  }
+  const Eigen::Matrix3d R_PB = hinge.p.R_BP0.transpose();
+  const bool p_aligned = hinge.p.R_BP0 == Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d R_QP_R_PB = ProductOrCopy(R_PQ.transpose(), false, R_PB, p_aligned);
+  if (hinge.quaternion) {
+    out->b_p.block<3, 3>(0, 0) = -R_QP_R_PB;
+  } else {
+    out->b_p.block<3, 3>(0, 0).noalias() = -(rotation.pi_inv * R_QP_R_PB);
+  }
+  out->b_p.block<3, 3>(0, 3).setZero();
+  Eigen::Matrix3d trans_rot = Eigen::Matrix3d::Zero();
+  if (!hinge.p.r_B.isZero(0.0))
+    trans_rot = ProductOrCopy(R_PB, p_aligned, Skew<double>(hinge.p.r_B), false);
+  if (!coords.delta.isZero(0.0))
+    trans_rot += ProductOrCopy(Skew<double>(coords.delta), false, R_PB, p_aligned);
+  out->b_p.block<3, 3>(3, 0) = trans_rot;
+  out->b_p.block<3, 3>(3, 3) = -R_PB;
+}
+
 // [b_p], [b_q] of II-81 to II-83 and, when b_dot_* are given, their rates (appendix C). The
 // blocks (U = [w, v, xi_dot] of each body):
 //   b_q = [ M R_QB          0      M R_QB J_q sigma_q ]     M = pi^-1 (I for quaternion hinges)
@@ -243,6 +302,10 @@ void Coefficients(const Hinge& hinge, const HingeCoordinates& coords,
                   bool with_rates, HingeCoefficients* out) {
   const int np = static_cast<int>(xi_p.size());
   const int nq = static_cast<int>(xi_q.size());
+  if (!with_rates && np == 0 && nq == 0) {
+    RigidCoefficients(hinge, coords, rotation, out);
+    return;
+  }
   Eigen::MatrixXd* b_dot_p = with_rates ? &out->b_dot_p : nullptr;
   Eigen::MatrixXd* b_dot_q = with_rates ? &out->b_dot_q : nullptr;
   out->b_p.resize(6, 6 + np);
@@ -344,6 +407,39 @@ void CalcHingeRotationTerms(const Hinge& hinge, const HingeCoordinates& coords,
   out->pi.col(1) = rot3.R.row(a[1]).transpose();
   out->pi.col(2) = Eigen::Vector3d::Unit(a[2]);
   out->pi_inv = out->pi.inverse();
+}
+
+Eigen::Matrix<double, 6, 1> CalcRigidHingeVelocityProduct(
+    const Hinge& hinge, const HingeRotationTerms& rotation, const HingeRates& rates,
+    const Eigen::VectorXd* U_p, const Eigen::VectorXd& U_q) {
+  // Rigid points: R_BP = R_BP0, rho = r (II-75, II-76 at xi = 0), both constant.
+  const Eigen::Matrix3d& R_PQ = rotation.R_PQ;
+  const Eigen::Vector3d w_PQ_Q =
+      hinge.quaternion ? rates.rot : Eigen::Vector3d(rotation.pi * rates.rot);
+  // M_dot x = -M pi_dot M x; zero for quaternion hinges.
+  const Eigen::Matrix3d pi_dot =
+      hinge.quaternion ? Eigen::Matrix3d::Zero() : CalcPiDot(hinge, rotation, rates.rot);
+  const auto apply_M = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d {
+    return hinge.quaternion ? x : Eigen::Vector3d(rotation.pi_inv * x);
+  };
+  const Eigen::Vector3d w_q = U_q.head<3>();
+  const Eigen::Vector3d v_q = U_q.segment<3>(3);
+  const Eigen::Matrix3d& R_BQ = hinge.q.R_BP0;
+  Eigen::Vector3d rot_arg = R_BQ.transpose() * w_q;  // R_QB w_q - z
+  Eigen::Vector3d rot = Eigen::Vector3d::Zero();
+  Eigen::Vector3d trans =
+      R_PQ * w_PQ_Q.cross(R_BQ.transpose() * (v_q - hinge.q.r_B.cross(w_q)));
+  if (U_p != nullptr && hinge.p.body >= 0) {
+    const Eigen::Vector3d R_PB_w_p = hinge.p.R_BP0.transpose() * U_p->head<3>();
+    const Eigen::Vector3d z = R_PQ.transpose() * R_PB_w_p;
+    rot_arg -= z;
+    rot = apply_M(w_PQ_Q.cross(z));
+    trans += rates.delta_dot.cross(R_PB_w_p);
+  }
+  if (!hinge.quaternion) rot -= apply_M(pi_dot * apply_M(rot_arg));
+  Eigen::Matrix<double, 6, 1> out;
+  out << rot, trans;
+  return out;
 }
 
 void CalcHingeCoefficients(const Hinge& hinge, const HingeCoordinates& coords,

@@ -67,6 +67,16 @@ void CalcHingeCoefficients(const Hinge& hinge, const HingeCoordinates& coords,
                            const Eigen::VectorXd& xi_dot_q, bool with_derivatives,
                            HingeCoefficients* out);
 
+/// [b_dot_p] U_p + [b_dot_q] U_q (the velocity product of II-6) of a hinge between two rigid
+/// bodies (or a rigid body and the inertial frame, U_p then ignored), formed as matrix-vector
+/// products without the [b_dot] matrices (appendix C):
+///   rot   = M_dot (R_QBq w_q - z) + M (w_PQ_Q x z),         z = R_QP R_PBp w_p
+///   trans = R_PQ (w_PQ_Q x (R_QBq (v_q - rho_q x w_q))) + delta_dot x (R_PBp w_p)
+/// with M = [pi]^-1 and M_dot = -M [pi_dot] M (I and 0 for quaternion hinges).
+Eigen::Matrix<double, 6, 1> CalcRigidHingeVelocityProduct(
+    const Hinge& hinge, const HingeRotationTerms& rotation, const HingeRates& rates,
+    const Eigen::VectorXd* U_p, const Eigen::VectorXd& U_q);
+
 /// The same, with the rotation terms of `coords` already formed (CalcHingeRotationTerms).
 void CalcHingeCoefficients(const Hinge& hinge, const HingeCoordinates& coords,
                            const HingeRotationTerms& rotation, const HingeRates& rates,

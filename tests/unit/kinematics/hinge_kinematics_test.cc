@@ -428,6 +428,43 @@ TEST(HingeCoefficientsTest, CoefficientRatesMatchFiniteDifferences) {
               "(b with/without derivatives %.2e)\n", cases, worst_p, worst_q, worst_value);
 }
 
+// CalcRigidHingeVelocityProduct against [b_dot_p] U_p + [b_dot_q] U_q from the matrices (which
+// the test above checks against finite differences of b), for rigid bodies and the inertial frame.
+TEST(HingeCoefficientsTest, RigidVelocityProductMatchesCoefficientRates) {
+  Random rng(777);
+  double worst = 0;
+  int cases = 0;
+  for (bool quaternion : {false, true}) {
+    for (const SequenceRow& row : kSequences) {
+      for (const BodyConfig& config : kConfigs) {
+        if (config.modes_m > 0 || config.modes_n > 0) continue;  // rigid pairs only
+        for (int trial = 0; trial < 3; ++trial) {
+          SCOPED_TRACE(std::string(quaternion ? "quaternion " : "euler ") + row.axes + " " +
+                       config.name + " trial " + std::to_string(trial));
+          const MotionCase c = RandomMotion(row, config, quaternion, &rng);
+          HingeCoefficients b;
+          CalcHingeCoefficients(c.hinge, c.coords, c.rates, c.xi_p, c.xi_dot_p, c.xi_q,
+                                c.xi_dot_q, true, &b);
+          const VectorXd U_p = rng.Matrix(6, 1, 1.0);
+          const VectorXd U_q = rng.Matrix(6, 1, 1.0);
+          VectorXd expected = b.b_dot_q * U_q;
+          if (config.modes_m >= 0) expected += b.b_dot_p * U_p;
+          HingeRotationTerms rotation;
+          CalcHingeRotationTerms(c.hinge, c.coords, &rotation);
+          const VectorXd product = CalcRigidHingeVelocityProduct(
+              c.hinge, rotation, c.rates, config.modes_m >= 0 ? &U_p : nullptr, U_q);
+          const double e = (product - expected).norm() / std::max(1.0, expected.norm());
+          EXPECT_LT(e, 1e-13) << "matrices " << expected.transpose() << "\nvector "
+                              << product.transpose();
+          worst = std::max(worst, e);
+          ++cases;
+        }
+      }
+    }
+  }
+  std::printf("[worst] rigid velocity product vs b_dot U (%d cases): %.2e\n", cases, worst);
+}
+
 // CalcPointPose: triad, position and elastic rate matrix of a point against the reference
 // exp(Skew(sigma xi)) R_BP0, r + h xi and Skew(w_BP_B) = dR_BP/dt R_BP^T along xi + xi_dot t.
 TEST(PointPoseTest, MatchesMatrixExponentialAndItsRate) {
