@@ -1,11 +1,25 @@
 #include "core/dynamics/applied_forces.h"
 
+#include <algorithm>
+#include <limits>
+
 #include "core/dynamics/environment.h"
 #include "core/dynamics/surface_forces.h"
 #include "core/dynamics/thermal_deformation.h"
 #include "core/kinematics/hinge_kinematics.h"
 
 namespace flexdyn::dynamics {
+
+double CalcNextLoadJumpTime(const Model& model, double t) {
+  double next = std::numeric_limits<double>::infinity();
+  for (const AppliedLoad& load : model.loads()) {
+    for (const LoadFunction& f : load.force) next = std::min(next, f.NextJumpTime(t));
+    for (const LoadFunction& f : load.torque) next = std::min(next, f.NextJumpTime(t));
+  }
+  for (const MomentumWheel& wheel : model.wheels())
+    next = std::min(next, wheel.torque.NextJumpTime(t));
+  return next;
+}
 
 void CalcLoadInSensorFrame(const AppliedLoad& load, double t, const Eigen::Matrix3d& R_NS,
                            Eigen::Vector3d* f_S, Eigen::Vector3d* T_S) {

@@ -22,6 +22,10 @@ void AddPointForceAndTorque(const HingePoint& point, const Eigen::Vector3d& rho_
                             const Eigen::MatrixXd& Jsigma, const Eigen::Vector3d& f_B,
                             const Eigen::Vector3d& T_B, BodyWork* bw);
 
+/// The first time after t (s) at which a load component or a wheel's motor torque command
+/// jumps (LoadFunction::NextJumpTime), or +infinity.
+double CalcNextLoadJumpTime(const Model& model, double t);
+
 /// Force f_S (N) and torque T_S (N m) of one load at time t, along the sensor triad S whose
 /// attitude is R_NS (inertial-frame loads are turned into S).
 void CalcLoadInSensorFrame(const AppliedLoad& load, double t, const Eigen::Matrix3d& R_NS,

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/control/control_system.h"
+#include "core/dynamics/applied_forces.h"
 #include "core/dynamics/momentum_wheels.h"
 #include "core/dynamics/monitors.h"
 #include "core/dynamics/sensor_outputs.h"
@@ -161,7 +162,7 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
     ws.control_discrete = x_d_next;
     return s;
   };
-  auto next_event = [&](double t_now) {
+  auto next_control_event = [&](double t_now) {
     return control != nullptr ? control->NextEventTime(t_now, ws.control_discrete)
                               : std::numeric_limits<double>::infinity();
   };
@@ -207,19 +208,21 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
   double t = 0.0;
   for (long i = 1; i <= num_outputs; ++i) {
     const double t_out = std::min(options.t_end, static_cast<double>(i) * options.output_step);
-    // Integrate to t_out. CVODE's stop time is the next controller event (sample hit, PWM edge)
-    // or t_end, so output times are interpolated as usual and every event is landed on exactly:
-    // there the discrete states are updated and the integrator restarted.
+    // Integrate to t_out. CVODE's stop time is the next event -- a controller's sample hit or
+    // PWM edge, or a jump of an applied load or motor torque (a step, a pulse edge) -- or t_end,
+    // so output times are interpolated as usual and every event is landed on exactly: there
+    // the discrete states are updated and the integrator restarted past the discontinuity.
     int flag = 0;
     while (flag >= 0 && !ctx.cancelled && status.ok) {
-      const double t_event = next_event(t);
+      const double t_control = next_control_event(t);
+      const double t_event = std::min(t_control, dynamics::CalcNextLoadJumpTime(model, t));
       const double t_stop = std::min(options.t_end, t_event);
       CVodeSetStopTime(mem, t_stop);
       flag = CVode(mem, std::min(t_out, t_stop), nv, &t, CV_NORMAL);
       if (flag < 0 || ctx.cancelled) break;
       if (t_event <= t_out && t >= t_event) {
         y = Eigen::Map<Eigen::VectorXd>(NV_DATA_S(nv), n);
-        status = discrete_update(t);
+        if (t >= t_control) status = discrete_update(t);
         if (status.ok) CVodeReInit(mem, t, nv);
       }
       // At (or within round-off of) the output time: CVODE cannot restart to a t_out this close.

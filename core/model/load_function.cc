@@ -1,6 +1,7 @@
 #include "core/model/load_function.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -41,6 +42,34 @@ double LoadFunction::Value(double t) const {
       return function_.Value(t);
   }
   return 0.0;
+}
+
+double LoadFunction::NextJumpTime(double t) const {
+  using Kind = LoadFunctionSpec::Kind;
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  switch (spec_.kind) {
+    case Kind::kStep:
+      return spec_.before != spec_.after && spec_.time > t ? spec_.time : kNever;
+    case Kind::kPulseTrain: {
+      if (spec_.amplitude == 0.0) return kNever;
+      // Edges start + k period (rise) and start + k period + width (fall), k < count; the
+      // first after t is in pulse k = floor((t - start) / period) or the next one.
+      if (t < spec_.start) return spec_.start;
+      double k = spec_.period > 0.0 ? std::floor((t - spec_.start) / spec_.period) : 0.0;
+      for (int j = 0; j < 2; ++j, k += 1.0) {
+        if (spec_.count > 0 && k >= spec_.count) return kNever;
+        const double rise = spec_.start + k * spec_.period;
+        if (rise > t) return rise;
+        if (rise + spec_.width > t) return rise + spec_.width;
+        if (spec_.period == 0.0) return kNever;
+      }
+      return kNever;
+    }
+    case Kind::kConstant:
+    case Kind::kTimeFunction:  // continuous (tables interpolate linearly)
+      return kNever;
+  }
+  return kNever;
 }
 
 bool LoadFunction::IsZero() const {

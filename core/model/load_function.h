@@ -19,6 +19,10 @@ class LoadFunction {
   double Value(double t) const;
   /// True if the value is 0 for all t (lets force evaluation skip the load).
   bool IsZero() const;
+  /// The first time after t (s) at which the value jumps (a step, a pulse edge), or +infinity.
+  /// The simulator stops the integrator there and restarts it, so that a jump is landed on
+  /// exactly instead of being found by step-size control.
+  double NextJumpTime(double t) const;
 
  private:
   LoadFunctionSpec spec_;

@@ -9,11 +9,14 @@
 //    the boom's elastic deflection (the modal generalized forces of II-74 are what makes this
 //    balance hold on the flexible body);
 //  - without loads (between and after the pulses) energy, H and L are constant.
-// Tolerances: the pulse edges are found by CVODE's step-size control only (no breakpoints), which
-// leaves a timing error of ~2e-8 s per edge: 2 N m x 2e-8 s = 4e-8 N m s on the torque impulse,
-// hence 1e-7 there; the windows without load start 0.1 s after an edge so that no output is
-// interpolated across a jump. The work balance, 1e-7 relative, would fail by ~1e3 if the modal
-// generalized forces h^T F were missing (the tip deflection is ~1e-4 m).
+// Tolerances: the simulator lands on every pulse edge (CVODE stop times at
+// LoadFunction::NextJumpTime, then a restart), so what remains is the integration error at the
+// sample's rtol 1e-10: measured 7e-9 N m s on the torque impulse (bound 5e-8; without the stop
+// times, edges found by step-size control alone gave 5e-8 to 1.2e-7 depending on round-off), 5e-11
+// N s on the force impulse (bound 1e-9) and 8e-11 relative on the work balance (bound 1e-9). The
+// windows without load start 0.1 s after an edge so that no output is interpolated across a jump.
+// The work balance would fail by ~1e3 if the modal generalized forces h^T F were missing (the tip
+// deflection is ~1e-4 m).
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -47,7 +50,7 @@ TEST(AppliedLoads, FlexibleBodyMomentumAndWorkBalance) {
   const Eigen::Vector3d dL1 = vec("L_", i15) - vec("L_", i0);
   std::printf("hub torque pulse: dH = (%.3e, %.3e, %.12f) N m s (impulse 1), dL = %.2e N s\n",
               dH.x(), dH.y(), dH.z(), dL1.norm());
-  EXPECT_LT((dH - Eigen::Vector3d(0, 0, 1)).norm(), 1e-7);
+  EXPECT_LT((dH - Eigen::Vector3d(0, 0, 1)).norm(), 5e-8);
   EXPECT_LT(dL1.norm(), 1e-10);
   // Force impulse and work at the boom tip.
   const Eigen::Vector3d F(0, 1, 0);
@@ -58,8 +61,8 @@ TEST(AppliedLoads, FlexibleBodyMomentumAndWorkBalance) {
   std::printf("tip force pulse: dL = (%.3e, %.12f, %.3e) N s (impulse 1), dE = %.12f J, work "
               "F . dp_tip = %.12f J, relative difference %.2e\n",
               dL.x(), dL.y(), dL.z(), dE, work, std::abs(dE - work) / std::abs(work));
-  EXPECT_LT((dL - F).norm(), 1e-8);
-  EXPECT_LT(std::abs(dE - work), 1e-7 * std::abs(work));
+  EXPECT_LT((dL - F).norm(), 1e-9);
+  EXPECT_LT(std::abs(dE - work), 1e-9 * std::abs(work));
   // The boom was set vibrating by the pulses: its modes carry energy.
   double xi_max = 0.0;
   for (int i = i2; i <= i35; ++i) xi_max = std::max(xi_max, std::abs(r.column("body.boom.xi1")[i]));
