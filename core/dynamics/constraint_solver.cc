@@ -265,7 +265,7 @@ inline Eigen::Matrix3d TimesSkew(const Eigen::Matrix3d& m, const Eigen::Vector3d
   return out;
 }
 
-// AddJointSpaceToParent for a rigid parent and a rigid child. With no relative rate the child
+// Parent side of a joint-space hinge between two rigid bodies. With no relative rate the child
 // moves with the parent, U_c = -X U_p, so X is minus a rigid-body transform:
 // X = [E 0; -E Skew(r) E], E = -R_cp orthogonal, r the offset of the reference points. Then
 // X^T A X = T^T (R^T A R) T with R = diag(E, E), T = [I 0; -Skew(r) I]: six 3 x 3 products
