@@ -1,6 +1,6 @@
 // One state-derivative evaluation of an N-body revolute chain (issue: must scale linearly in N).
 // Run: build/tests/flexdyn_bench --benchmark_filter=StateDerivative
-// Results and the callgrind instruction counts: docs/performance.md.
+// Results: docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include "core/dynamics/state_derivative.h"
