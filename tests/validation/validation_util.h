@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "core/io/results_csv.h"
 #include "test_paths.h"
@@ -47,6 +48,19 @@ inline io::ResultsTable SimulateText(const std::string& name, const std::string&
 }
 
 /// Largest |x_i|.
+/// Mean angular frequency (rad/s) of an oscillating series from its upward crossings of its
+/// mean, linearly interpolated between samples; 0 with fewer than three crossings.
+inline double MeasuredFrequency(const std::vector<double>& t, const std::vector<double>& y) {
+  double mean = 0.0;
+  for (double v : y) mean += v / static_cast<double>(y.size());
+  std::vector<double> crossings;
+  for (size_t i = 1; i < y.size(); ++i)
+    if (y[i - 1] - mean < 0.0 && y[i] - mean >= 0.0)
+      crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (mean - y[i - 1]) / (y[i] - y[i - 1]));
+  if (crossings.size() < 3) return 0.0;
+  return 2.0 * M_PI * (crossings.size() - 1) / (crossings.back() - crossings.front());
+}
+
 inline double MaxAbs(const std::vector<double>& x) {
   double m = 0.0;
   for (double v : x) m = std::max(m, std::abs(v));

@@ -52,7 +52,8 @@ TEST(GeometricStiffnessTest, ElementMatrixMatchesAxialForceEnergy) {
   EXPECT_NEAR(q.dot(k * q), 0.0, 1e-14);
 }
 
-BeamFeModel UniformBeam(bool lumped, int elements, int modes) {
+BeamFeModel UniformBeam(bool lumped, int elements, int modes,
+                        const Eigen::Vector3d& root = Eigen::Vector3d::Zero()) {
   BeamSection s;
   s.length = 2.0;
   s.mass_per_length = 1.5;
@@ -65,6 +66,7 @@ BeamFeModel UniformBeam(bool lumped, int elements, int modes) {
   BeamFeOptions o;
   o.num_modes = modes;
   o.lumped = lumped;
+  o.root_position_B = root;
   return MakeCantileverBeam({s}, o);
 }
 
@@ -200,23 +202,6 @@ TEST(GeometricStiffnessTest, FrameInvariance) {
   EXPECT_LT((J0 - J1).norm(), 1e-10 * J0.norm());
 }
 
-BeamFeModel OffsetBeam(bool lumped, const Eigen::Vector3d& root) {
-  BeamSection s;
-  s.length = 2.0;
-  s.mass_per_length = 1.5;
-  s.EA = 1e6;
-  s.EI_y = 50;
-  s.EI_z = 20;
-  s.GJ = 30;
-  s.polar_inertia_per_length = 0.01;
-  s.num_elements = 8;
-  BeamFeOptions o;
-  o.num_modes = 4;
-  o.lumped = lumped;
-  o.root_position_B = root;
-  return MakeCantileverBeam({s}, o);
-}
-
 TEST(GeometricStiffnessTest, AngularAccelerationAxialForcesByStatics) {
   const int n = 8;
   const double mu = 1.5, L = 2.0, h = L / n;
@@ -228,7 +213,7 @@ TEST(GeometricStiffnessTest, AngularAccelerationAxialForcesByStatics) {
   // f = -w_dot x rho; its x component at rho = (x, d_y, d_z) is w_dot_z d_y - w_dot_y d_z.
   const double f_x = w_dot.z() * root.y() - w_dot.y() * root.z();
   for (bool lumped : {true, false}) {
-    const FiniteElementSpec fe = OffsetBeam(lumped, root).fe;
+    const FiniteElementSpec fe = UniformBeam(lumped, 8, 4, root).fe;
     const Eigen::VectorXd P = CalcBeamAxialForces(fe, E, Eigen::Vector3d::Zero());
     ASSERT_EQ(P.size(), n);
     for (int e = 0; e < n; ++e) {
@@ -247,7 +232,7 @@ TEST(GeometricStiffnessTest, AngularAccelerationCasesOfOffsetBeam) {
   //   K_wdot_x = 0, K_wdot_y = d_z K_a_x, K_wdot_z = -d_y K_a_x.
   const Eigen::Vector3d root(0.3, 0.7, -0.4);
   const std::vector<Eigen::MatrixXd> cases =
-      CalcGeometricStiffnessFromBeams(OffsetBeam(false, root).fe);
+      CalcGeometricStiffnessFromBeams(UniformBeam(false, 8, 4, root).fe);
   ASSERT_EQ(cases.size(), kGeometricLoadCases.size());
   ASSERT_EQ(std::string(kGeometricLoadCases[9]), "wdot_x");
   const Eigen::MatrixXd& Ka = cases[6];
@@ -257,7 +242,7 @@ TEST(GeometricStiffnessTest, AngularAccelerationCasesOfOffsetBeam) {
   EXPECT_LT((cases[11] + root.y() * Ka).norm(), 1e-12 * Ka.norm());
   for (int c = 9; c < 12; ++c) EXPECT_LT((cases[c] - cases[c].transpose()).norm(), 1e-14);
   // Frame invariance of the offset beam under w_dot (axial vector: R w_dot).
-  const FiniteElementSpec fe = OffsetBeam(false, root).fe;
+  const FiniteElementSpec fe = UniformBeam(false, 8, 4, root).fe;
   const Eigen::Matrix3d R =
       Eigen::AngleAxisd(-1.1, Eigen::Vector3d(0.2, -1, 0.7).normalized()).toRotationMatrix();
   FiniteElementSpec rot = fe;

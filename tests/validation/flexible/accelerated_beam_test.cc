@@ -106,18 +106,6 @@ double RayleighGamma() {
   return num / den;
 }
 
-// Mean angular frequency of an oscillating series from its upward mean crossings.
-double MeasuredFrequency(const std::vector<double>& t, const std::vector<double>& y) {
-  double mean = 0.0;
-  for (double v : y) mean += v / static_cast<double>(y.size());
-  std::vector<double> crossings;
-  for (size_t i = 1; i < y.size(); ++i)
-    if (y[i - 1] - mean < 0.0 && y[i] - mean >= 0.0)
-      crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (mean - y[i - 1]) / (y[i] - y[i - 1]));
-  if (crossings.size() < 3) return 0.0;
-  return 2.0 * M_PI * (crossings.size() - 1) / (crossings.back() - crossings.front());
-}
-
 // Side files by `flexdyn-cli make-beam` (the same MakeCantileverBeam as Beam()) in <scratch>/<name>.
 std::string MakeBeamFiles(const std::string& name) {
   const std::string dir = ScratchPath(name);

@@ -46,18 +46,6 @@ double RayleighAlpha() {
   return num / den;
 }
 
-// Mean angular frequency of an oscillating series from its upward mean crossings.
-double MeasuredFrequency(const std::vector<double>& t, const std::vector<double>& y) {
-  double mean = 0.0;
-  for (double v : y) mean += v / static_cast<double>(y.size());
-  std::vector<double> crossings;
-  for (size_t i = 1; i < y.size(); ++i)
-    if (y[i - 1] - mean < 0.0 && y[i] - mean >= 0.0)
-      crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (mean - y[i - 1]) / (y[i] - y[i - 1]));
-  if (crossings.size() < 3) return 0.0;
-  return 2.0 * M_PI * (crossings.size() - 1) / (crossings.back() - crossings.front());
-}
-
 const double kW0Chord = kBetaL * kBetaL * std::sqrt(kEIz / (kMu * std::pow(kL, 4)));
 const double kW0Flap = kBetaL * kBetaL * std::sqrt(kEIy / (kMu * std::pow(kL, 4)));
 
