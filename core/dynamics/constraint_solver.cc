@@ -1,5 +1,6 @@
 #include "core/dynamics/constraint_solver.h"
 
+#include <Eigen/LU>
 #include <Eigen/QR>
 #include <algorithm>
 #include <cassert>
@@ -150,11 +151,11 @@ bool IsBlockLowerTriangular(const Eigen::MatrixXd& b) {
 
 // Inverse of a 3 x 3 block by cofactors; false if it is numerically singular.
 bool Invert3(const Eigen::Matrix3d& a, Eigen::Matrix3d* inv) {
-  const double det = a.determinant();
   const double scale = a.cwiseAbs().maxCoeff();
-  if (!(std::abs(det) > 1e-12 * scale * scale * scale)) return false;
-  *inv = a.inverse();
-  return true;
+  double det = 0.0;
+  bool invertible = false;
+  a.computeInverseAndDetWithCheck(*inv, det, invertible, 1e-12 * scale * scale * scale);
+  return invertible;
 }
 
 // Child side of a joint-space hinge (ConstraintSolver::JointSpaceHinge): B_inv, S, c, U, D^-1
@@ -406,8 +407,13 @@ ConstraintSolver::ConstraintSolver(
 bool ConstraintSolver::SolveTree(const Model& model, const Eigen::VectorXd& rhs, Workspace* ws,
                                  Eigen::VectorXd* lambda) {
   for (int j = 0; j < model.num_bodies(); ++j) {
-    articulated_[j].M = ws->bodies[j].m_eom;
-    articulated_[j].G = ws->bodies[j].G;
+    if (IsRigid(articulated_[j].M)) {  // fixed-size copies
+      Eigen::Map<Mat6>(articulated_[j].M.data()) = Eigen::Map<const Mat6>(ws->bodies[j].m_eom.data());
+      Eigen::Map<Vec6>(articulated_[j].G.data()) = Eigen::Map<const Vec6>(ws->bodies[j].G.data());
+    } else {
+      articulated_[j].M = ws->bodies[j].m_eom;
+      articulated_[j].G = ws->bodies[j].G;
+    }
   }
   // Tip to base: factor each body once all its children have been added to it.
   double pivot_min = std::numeric_limits<double>::infinity();

@@ -42,18 +42,18 @@ void PointInInertial(const BodyWork* body, const Eigen::Matrix3d& R_BP, const Ei
     return;
   }
   // A point triad aligned with its body (the usual case): R_NP = R_NB without the product.
-  if (R_BP.isIdentity(0.0)) {
+  if (R_BP == Eigen::Matrix3d::Identity()) {
     *R_NP = body->R_NB;
   } else {
     R_NP->noalias() = body->R_NB * R_BP;
   }
   *p_NP = body->p_NB_N;
-  if (!rho.isZero(0.0)) p_NP->noalias() += body->R_NB * rho;
+  if (rho != Eigen::Vector3d::Zero()) p_NP->noalias() += body->R_NB * rho;
 }
 
 // R_NB of a child body from its point frame: R_NQ R_BQ^T, without the product for R_BQ = I.
 Eigen::Matrix3d ChildAttitude(const Eigen::Matrix3d& R_NQ, const Eigen::Matrix3d& R_BQ) {
-  if (R_BQ.isIdentity(0.0)) return R_NQ;
+  if (R_BQ == Eigen::Matrix3d::Identity()) return R_NQ;
   return R_NQ * R_BQ.transpose();
 }
 

@@ -173,11 +173,11 @@ Eigen::Matrix3d CalcPiDot(const Hinge& hinge, const HingeRotationTerms& rotation
   const std::array<int, 3> a = SequenceAxes(hinge.sequence);
   const Eigen::Matrix3d& R2 = rotation.R2;
   const Eigen::Matrix3d& R3 = rotation.R3;
-  const Rated3 E2 = ElementaryRotationRated(a[1], R2, theta_dot(1));
-  const Rated3 E3 = ElementaryRotationRated(a[2], R3, theta_dot(2));
+  const Eigen::Matrix3d E2_rate = ElementaryRotationRated(a[1], R2, theta_dot(1)).rate;
+  const Eigen::Matrix3d E3_rate = ElementaryRotationRated(a[2], R3, theta_dot(2)).rate;
   Eigen::Matrix3d pi_dot;
-  pi_dot.col(0) = (E2.rate.row(a[0]) * R3 + R2.row(a[0]) * E3.rate).transpose();
-  pi_dot.col(1) = E3.rate.row(a[1]).transpose();
+  pi_dot.col(0) = (E2_rate.row(a[0]) * R3 + R2.row(a[0]) * E3_rate).transpose();
+  pi_dot.col(1) = E3_rate.row(a[1]).transpose();
   pi_dot.col(2).setZero();
   return pi_dot;
 }
