@@ -165,10 +165,9 @@ TEST(GeometricStiffnessTest, ModalProjectionMatchesAssembledMatrix) {
   EXPECT_LT((cases[6] - ref_a).norm(), 1e-12 * ref_a.norm());
 }
 
-TEST(GeometricStiffnessTest, FrameInvariance) {
-  const FiniteElementSpec fe = UniformBeam(false, 5, 6).fe;
-  const Eigen::Matrix3d R =
-      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, -0.5).normalized()).toRotationMatrix();
+// The same FE body described in a frame turned by R: node positions, mass matrix and mode
+// shapes (translation and rotation triples of every node) rotated.
+FiniteElementSpec Rotated(const FiniteElementSpec& fe, const Eigen::Matrix3d& R) {
   FiniteElementSpec rot = fe;
   const int n_nodes = static_cast<int>(fe.node_positions_B.rows());
   Eigen::MatrixXd T = Eigen::MatrixXd::Zero(6 * n_nodes, 6 * n_nodes);
@@ -176,6 +175,14 @@ TEST(GeometricStiffnessTest, FrameInvariance) {
   rot.node_positions_B = fe.node_positions_B * R.transpose();
   rot.mass_matrix = T * fe.mass_matrix * T.transpose();
   rot.mode_shapes = T * fe.mode_shapes;
+  return rot;
+}
+
+TEST(GeometricStiffnessTest, FrameInvariance) {
+  const FiniteElementSpec fe = UniformBeam(false, 5, 6).fe;
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, -0.5).normalized()).toRotationMatrix();
+  const FiniteElementSpec rot = Rotated(fe, R);
   const std::vector<Eigen::MatrixXd> c0 = CalcGeometricStiffnessFromBeams(fe);
   const std::vector<Eigen::MatrixXd> c1 = CalcGeometricStiffnessFromBeams(rot);
   // A load W in the original frame is R W R^T in the rotated one; compare for a general
@@ -245,13 +252,7 @@ TEST(GeometricStiffnessTest, AngularAccelerationCasesOfOffsetBeam) {
   const FiniteElementSpec fe = UniformBeam(false, 8, 4, root).fe;
   const Eigen::Matrix3d R =
       Eigen::AngleAxisd(-1.1, Eigen::Vector3d(0.2, -1, 0.7).normalized()).toRotationMatrix();
-  FiniteElementSpec rot = fe;
-  const int n_nodes = static_cast<int>(fe.node_positions_B.rows());
-  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(6 * n_nodes, 6 * n_nodes);
-  for (int i = 0; i < 2 * n_nodes; ++i) T.block<3, 3>(3 * i, 3 * i) = R;
-  rot.node_positions_B = fe.node_positions_B * R.transpose();
-  rot.mass_matrix = T * fe.mass_matrix * T.transpose();
-  rot.mode_shapes = T * fe.mode_shapes;
+  const FiniteElementSpec rot = Rotated(fe, R);
   const std::vector<Eigen::MatrixXd> rc = CalcGeometricStiffnessFromBeams(rot);
   const Eigen::Vector3d w_dot(0.3, -0.8, 0.5), w_dot_rot = R * w_dot;
   Eigen::MatrixXd J0 = Eigen::MatrixXd::Zero(4, 4), J1 = J0;
