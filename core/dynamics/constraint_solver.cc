@@ -145,7 +145,7 @@ void CalcChildAcceleration(const ArticulatedBody& child, const TreeHinge& th, bo
 
 // A rigid child's [b] is block lower triangular (CalcHingeCoefficients: the rotation rows
 // have no v columns); the joint-space elimination relies on it.
-bool IsBlockLowerTriangular(const Eigen::MatrixXd& b) {
+[[maybe_unused]] bool IsBlockLowerTriangular(const Eigen::MatrixXd& b) {  // asserts only
   return b.cols() == 6 && b.block<3, 3>(0, 3).isZero(0.0);
 }
 
