@@ -14,9 +14,8 @@
 // 1e-13 of their size (the next solve could move U_dot only by round-off), or the change stops
 // shrinking below 1e-10 (the round-off floor). It converges when
 // the spectral radius r of the map, ~ |P| |m^-1|, is below 1 (modal amplitudes small against
-// the body size), geometrically at that rate: 3 solves in all (97 % of the evaluations) for the
-// boom of samples/hub_appendage.yaml, 2 on a prescribed base, ~20 for r = 0.2 (a free 3 m beam
-// deformed by xi ~ 0.1); the cap of 50 solves fails for r > ~0.55.
+// the body size), geometrically at that rate; on a prescribed base two solves suffice. After
+// the cap of 50 solves the evaluation fails with a message naming the body.
 // Every evaluation starts from the known load, so the result is a function of (t, y) only.
 
 #include <functional>
