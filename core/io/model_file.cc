@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -20,14 +21,13 @@
 #include "core/io/matrix_file.h"
 #include "core/io/model_file_control.h"
 #include "core/io/model_file_environment.h"
+#include "core/io/model_file_geometry.h"
 #include "core/io/units.h"
 #include "core/io/yaml_section.h"
 
 namespace flexdyn::io {
 
 namespace {
-
-using kinematics::EulerSequence;
 
 constexpr double kTwoPi = 6.28318530717958647692;
 // Modal-integral bodies store N*N blocks c_jk (72 N^2 bytes); more modes than this is a typo.
@@ -395,6 +395,7 @@ ModelSpec ModelReader::Read(const std::string& text) {
   std::vector<std::string> top_keys = {"flexdyn_model", "name", "bodies", "hinges", "simulation"};
   for (const std::string& key : EnvironmentSectionKeys()) top_keys.push_back(key);
   for (const std::string& key : ControllerSectionKeys()) top_keys.push_back(key);
+  for (const std::string& key : GeometrySectionKeys()) top_keys.push_back(key);
   const MapFields top(&r_, root_item, top_keys, "the top level of the model file");
   if (const Item* name = top.Find("name")) {
     r_.String(*name, &spec_.name);
@@ -445,6 +446,8 @@ ModelSpec ModelReader::Read(const std::string& text) {
   }
   ReadEnvironmentSections(root, r_.file(), diags_, &spec_);  // model_file_environment.cc
   ReadControllerSection(root, r_.file(), diags_, &spec_.controllers);  // model_file_control.cc
+  if (const Item* layout = top.Find("layout"))  // model_file_geometry.cc
+    ReadLayoutSection(*layout, spec_, r_.file(), diags_, &spec_.layout);
   return spec_;
 }
 
@@ -516,7 +519,8 @@ void ModelReader::ReadBody(const Item& raw_item, size_t index, BodySpec* body) {
     if (IsValidName(name)) item.field = "bodies[" + name + "]";
   }
   const MapFields f(&r_, item,
-                    {"name", "mass", "center_of_mass", "first_moment", "inertia", "flexible"},
+                    {"name", "mass", "center_of_mass", "first_moment", "inertia", "flexible",
+                     "geometry"},
                     "a body");
   if (const Item* name = f.Find("name")) {
     if (r_.String(*name, &body->name)) {
@@ -592,6 +596,9 @@ void ModelReader::ReadBody(const Item& raw_item, size_t index, BodySpec* body) {
     info.num_modes = body->flexible->num_modes;
     info.num_nodes = static_cast<int>(body->flexible->fe.node_positions_B.rows());
   }
+  // Display shapes last: fe_mesh triangles are checked against the FE nodes just read.
+  if (const Item* geometry = f.Find("geometry"))
+    ReadBodyGeometry(*geometry, *body, r_.file(), diags_, &body->geometry);  // model_file_geometry.cc
 }
 
 void ModelReader::ReadInertia(const Item& item, Eigen::Matrix3d* inertia) {
@@ -1233,45 +1240,7 @@ void ModelReader::ReadHingePoint(const Item& item, HingePointSpec* point) {
 }
 
 void ModelReader::ReadMisalignment(const Item& item, Eigen::Matrix3d* R_BP0) {
-  const MapFields f(&r_, item, {"sequence", "angles", "matrix"}, "misalignment");
-  if (!f.ok()) return;
-  if (const Item* m = f.Find("matrix")) {
-    if (f.Has("sequence") || f.Has("angles")) {
-      r_.Error(*m, "give either matrix or sequence/angles, not both");
-      return;
-    }
-    Eigen::MatrixXd R;
-    if (!r_.MatrixOfShape(*m, kDimensionless, 3, 3, "a rotation matrix", &R)) return;
-    const double orthogonality = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-    if (orthogonality > 1e-6 || R.determinant() < 0.0) {
-      r_.Error(*m, "matrix is not a rotation (R^T R - I is " + std::to_string(orthogonality) +
-                       ", det " + std::to_string(R.determinant()) + ")",
-               "give an orthonormal matrix with determinant +1, or sequence and angles");
-      return;
-    }
-    *R_BP0 = R;
-    return;
-  }
-  EulerSequence sequence = EulerSequence::k123;
-  if (const Item* s = f.Find("sequence")) {
-    if (!r_.ExpectScalar(*s, "an Euler sequence such as \"123\"")) return;
-    const std::optional<EulerSequence> seq = kinematics::ParseEulerSequence(s->node.Scalar());
-    if (!seq) {
-      r_.Error(*s, "unknown Euler sequence " + Quote(s->node.Scalar()),
-               "use one of 123, 121, 131, 132, 231, 232, 212, 213, 312, 313, 323, 321");
-      return;
-    }
-    sequence = *seq;
-  }
-  const Item* angles = f.Find("angles");
-  if (angles == nullptr) {
-    r_.Error(item, "misalignment has neither angles nor matrix",
-             "add 'angles: [a1, a2, a3]' (with 'sequence', default 123) or 'matrix:'");
-    return;
-  }
-  Eigen::Vector3d theta;
-  if (!r_.Vector3(*angles, kAngle, &theta)) return;
-  *R_BP0 = kinematics::CalcRotationMatrix<double>(sequence, theta);
+  r_.Rotation(item, "misalignment", R_BP0);  // core/io/yaml_section.cc
 }
 
 void ModelReader::ReadCoordinate(const Item& item, int i, CoordinateSpec* coordinate) {
@@ -1599,7 +1568,9 @@ void EmitMatrix3List(YAML::Emitter& out, const std::vector<Eigen::Matrix3d>& lis
   out << YAML::EndSeq;
 }
 
-void EmitBody(YAML::Emitter& out, const BodySpec& body, SideFiles* side) {
+// mesh_path: how a mesh path of the spec is written (rebased to the file being written).
+void EmitBody(YAML::Emitter& out, const BodySpec& body, SideFiles* side,
+              const std::function<std::string(const std::string&)>& mesh_path) {
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << body.name;
   const bool fe =
@@ -1690,6 +1661,7 @@ void EmitBody(YAML::Emitter& out, const BodySpec& body, SideFiles* side) {
     }
     out << YAML::EndMap;
   }
+  EmitBodyGeometry(body.geometry, mesh_path, &out);
   out << YAML::EndMap;
 }
 
@@ -1807,7 +1779,14 @@ void EmitHinge(YAML::Emitter& out, const HingeSpec& h) {
   out << YAML::EndMap;
 }
 
-std::string FormatModel(const ModelSpec& spec, SideFiles* side) {
+// target_path: the file the text is written to, for relative mesh paths (empty: as stored).
+std::string FormatModel(const ModelSpec& spec, SideFiles* side, const std::string& target_path) {
+  std::function<std::string(const std::string&)> mesh_path;
+  if (!target_path.empty()) {
+    mesh_path = [&](const std::string& file) {
+      return RebaseRelativePath(file, spec.source_file, target_path);
+    };
+  }
   YAML::Emitter out;
   out.SetIndent(2);
   out << YAML::Comment("FlexDyn model file, format version 1 (docs/model-format.md). SI units.");
@@ -1825,13 +1804,14 @@ std::string FormatModel(const ModelSpec& spec, SideFiles* side) {
       << (sim.method == IntegrationMethod::kBdf ? "bdf" : "adams");
   out << YAML::EndMap;
   out << YAML::Key << "bodies" << YAML::Value << YAML::BeginSeq;
-  for (const BodySpec& body : spec.bodies) EmitBody(out, body, side);
+  for (const BodySpec& body : spec.bodies) EmitBody(out, body, side, mesh_path);
   out << YAML::EndSeq;
   out << YAML::Key << "hinges" << YAML::Value << YAML::BeginSeq;
   for (const HingeSpec& hinge : spec.hinges) EmitHinge(out, hinge);
   out << YAML::EndSeq;
   EmitEnvironmentSections(spec, &out);  // sensors, loads, environment, wheels
   EmitControllerSection(spec.controllers, &out);
+  EmitLayoutSection(spec.layout, &out);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
@@ -1946,14 +1926,14 @@ ModelSpec ReadModelFile(const std::string& path, Diagnostics* diagnostics) {
   return ReadModelText(content.str(), path, diagnostics);
 }
 
-std::string FormatModelText(const ModelSpec& spec) { return FormatModel(spec, nullptr); }
+std::string FormatModelText(const ModelSpec& spec) { return FormatModel(spec, nullptr, ""); }
 
 bool WriteModelFile(const ModelSpec& spec, const std::string& path, std::string* error,
                     int side_file_entries) {
   SideFiles side;
   side.stem = std::filesystem::path(path).stem().string();
   side.limit = side_file_entries;
-  const std::string text = FormatModel(spec, side_file_entries >= 0 ? &side : nullptr);
+  const std::string text = FormatModel(spec, side_file_entries >= 0 ? &side : nullptr, path);
   // Side files first, so the model file never refers to a side file that is not there yet.
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   for (const auto& [name, content] : side.files) {

@@ -27,8 +27,8 @@ ModelSpec ReadModelFile(const std::string& path, Diagnostics* diagnostics);
 ModelSpec ReadModelText(const std::string& text, const std::string& path, Diagnostics* diagnostics);
 
 /// The spec as model-file text (SI plain numbers, shortest round-trip decimal form, every matrix
-/// inline). ReadModelText(FormatModelText(spec)) gives back `spec` exactly (locs and source_file
-/// aside).
+/// inline, mesh paths of `geometry` as stored). ReadModelText(FormatModelText(spec)) gives back
+/// `spec` exactly (locs and source_file aside).
 std::string FormatModelText(const ModelSpec& spec);
 
 /// Matrices with more entries than this are written to side files by WriteModelFile.
@@ -39,8 +39,10 @@ inline constexpr int kSideFileEntries = 2500;
 /// "<stem>.<body>.<field>.txt" next to `path` (YAML is slow for 10^5+ numbers); a negative value
 /// writes everything inline. Every file is written atomically: a temporary file in the same
 /// directory is written, fsync'ed and renamed over the target, so readers see the old or the new
-/// file, never half a file; side files are written before the model file. Returns false with
-/// *error (if non-null) on failure; the old model file is then untouched.
+/// file, never half a file; side files are written before the model file. Relative mesh paths of
+/// `geometry` (relative to spec.source_file's directory) are rewritten relative to `path`'s
+/// directory (io::RebaseRelativePath, core/io/model_file_geometry.h); mesh files are not copied.
+/// Returns false with *error (if non-null) on failure; the old model file is then untouched.
 bool WriteModelFile(const ModelSpec& spec, const std::string& path, std::string* error,
                     int side_file_entries = kSideFileEntries);
 

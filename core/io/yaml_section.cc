@@ -230,6 +230,86 @@ bool SectionReader::Matrix(const Item& item,
   return true;
 }
 
+bool SectionReader::FixedVector(const Item& item, const Dimension& dimension, int size,
+                                double* values) {
+  if (item.IsNull() || !item.node.IsSequence()) {
+    Error(item, "expected a list of numbers, got " + DescribeNode(item.node),
+          "write [v1, v2, ...]");
+    return false;
+  }
+  if (item.node.size() != static_cast<size_t>(size)) {
+    Error(item, "expected " + std::to_string(size) + " values, got " +
+                    std::to_string(item.node.size()),
+          "give exactly " + std::to_string(size) + " values");
+    return false;
+  }
+  bool ok = true;
+  for (int i = 0; i < size; ++i) {
+    const Item element = Child(item.node[static_cast<size_t>(i)],
+                               item.field + "[" + std::to_string(i) + "]");
+    if (element.node.IsSequence()) {
+      Error(element, "expected a number, got a list", "this field is a flat list [v1, v2, ...]");
+      ok = false;
+      continue;
+    }
+    ok = Quantity(element, dimension, &values[i]) && ok;
+  }
+  return ok;
+}
+
+bool SectionReader::Rotation(const Item& item, const std::string& what, Eigen::Matrix3d* value) {
+  Fields f;
+  if (!MapEntries(item, {"sequence", "angles", "matrix"}, what, &f)) return false;
+  if (const Item* m = Find(f, "matrix")) {
+    if (Find(f, "sequence") || Find(f, "angles")) {
+      Error(*m, "give either matrix or sequence/angles, not both");
+      return false;
+    }
+    Eigen::MatrixXd R;
+    std::string origin;
+    auto element = [this](const Item& e, double* x) { return Quantity(e, kDimensionless, x); };
+    if (!Matrix(*m, element, &R, &origin)) return false;
+    if (R.rows() != 3 || R.cols() != 3) {
+      Error(*m, "matrix is " + std::to_string(R.rows()) + " x " + std::to_string(R.cols()) +
+                    origin + ", expected 3 x 3 (a rotation matrix)",
+            "give a 3 x 3 matrix");
+      return false;
+    }
+    const double orthogonality =
+        (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    if (orthogonality > 1e-6 || R.determinant() < 0.0) {
+      Error(*m, "matrix is not a rotation (R^T R - I is " + std::to_string(orthogonality) +
+                    ", det " + std::to_string(R.determinant()) + ")",
+            "give an orthonormal matrix with determinant +1, or sequence and angles");
+      return false;
+    }
+    *value = R;
+    return true;
+  }
+  kinematics::EulerSequence sequence = kinematics::EulerSequence::k123;
+  if (const Item* s = Find(f, "sequence")) {
+    if (!ExpectScalar(*s, "an Euler sequence such as \"123\"")) return false;
+    const std::optional<kinematics::EulerSequence> seq =
+        kinematics::ParseEulerSequence(s->node.Scalar());
+    if (!seq) {
+      Error(*s, "unknown Euler sequence " + Quote(s->node.Scalar()),
+            "use one of 123, 121, 131, 132, 231, 232, 212, 213, 312, 313, 323, 321");
+      return false;
+    }
+    sequence = *seq;
+  }
+  const Item* angles = Find(f, "angles");
+  if (angles == nullptr) {
+    Error(item, what + " has neither angles nor matrix",
+          "add 'angles: [a1, a2, a3]' (with 'sequence', default 123) or 'matrix:'");
+    return false;
+  }
+  Eigen::Vector3d theta;
+  if (!FixedVector(*angles, kAngle, 3, theta.data())) return false;
+  *value = kinematics::CalcRotationMatrix<double>(sequence, theta);
+  return true;
+}
+
 // A signal-valued number: plain (SI) or "<number> <unit>" of any dimension (control signals
 // carry whatever unit they measure). With allow_inf, "inf", "-inf", ".inf", "-.inf" too.
 bool SectionReader::AnyQuantity(const Item& item, double* value, bool allow_inf) {

@@ -1,7 +1,9 @@
 #pragma once
 // What every model-file section shares (core/io/model_file.cc and its section readers
-// model_file_environment.cc, model_file_control.cc): a YAML value with its location and field path, and the checked reads of keys, scalars,
-// quantities with units and matrices (message helpers: core/model/diagnostics.h). One place, so every section words its diagnostics alike.
+// model_file_environment.cc, model_file_control.cc, model_file_geometry.cc): a YAML value with its
+// location and field path, and the checked reads of keys, scalars, quantities with units,
+// orientations and matrices (message helpers: core/model/diagnostics.h). One place, so every
+// section words its diagnostics alike.
 
 #include <yaml-cpp/yaml.h>
 
@@ -92,6 +94,13 @@ class SectionReader {
   /// A number in any unit: plain (SI) or "<number> <unit>" (controller signals carry whatever
   /// unit they measure). With allow_inf also inf, -inf, .inf, -.inf.
   bool AnyQuantity(const Item& item, double* value, bool allow_inf = false);
+  /// A list of `size` quantities of `dimension`, e.g. [x, y, z] or [10 cm, 0, 2 m].
+  bool FixedVector(const Item& item, const Dimension& dimension, int size, double* values);
+  /// An orientation R (v_outer = R v_inner): {sequence: "123", angles: [a1, a2, a3]} with
+  /// R = R_a1(a1) R_a2(a2) R_a3(a3) (sequence default 123), or {matrix: [[..], [..], [..]]}, a
+  /// rotation matrix (orthonormal to 1e-6, det +1). `what` names the map in messages
+  /// ("misalignment", "orientation"). Used by hinge points and geometry shapes.
+  bool Rotation(const Item& item, const std::string& what, Eigen::Matrix3d* value);
   /// A function of time: a value, or {type: constant|step|pulse_train|ramp|polynomial|sinusoid|
   /// table, ...} (docs/model-format.md "loads"). Values are in `dimension` (rates per s, the
   /// polynomial's c_k per s^k), or in any unit when dimension is null. `what` names it in

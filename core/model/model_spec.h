@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -137,6 +138,37 @@ struct FlexibleSpec {
   SourceLoc loc;
 };
 
+/// One shape of a body's 3-D view (docs/model-format.md "geometry"). Display only: Compile and
+/// the dynamics ignore it. A shape has its own frame G, placed in B by position_B and R_BG
+/// (v_B = R_BG v_G + position_B); box, cylinder, sphere and cone are centred on G's origin, the
+/// cylinder's and cone's axis is G's `axis` (the cone's base at -length/2, its apex at +length/2).
+struct GeometrySpec {
+  enum class Type {
+    kBox,       ///< edge lengths `size` along G's x, y, z
+    kCylinder,  ///< `radius`, `length` along `axis`
+    kSphere,    ///< `radius`
+    kCone,      ///< base `radius`, `length` along `axis`
+    kMesh,      ///< triangles of an STL or OBJ file, vertices times `scale` in G
+    kFeMesh,    ///< FE bodies: nodes, beam_elements and `triangles`, deformed by the modes
+  };
+  Type type = Type::kBox;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box: lx, ly, lz, m
+  double radius = 0.0;                             ///< cylinder, sphere, cone, m
+  double length = 0.0;                             ///< cylinder, cone, m
+  int axis = 2;                                    ///< cylinder, cone: 0, 1, 2 = x, y, z of G
+  /// mesh: the path as written in the file; a relative path is relative to the directory of
+  /// ModelSpec::source_file (resolve with io::ResolveSidePath(mesh_file, spec.source_file)).
+  std::string mesh_file;
+  double mesh_scale = 1.0;  ///< mesh: metres per file unit (0.001 for a file in mm)
+  /// fe_mesh: shell triangles, 0-based rows of the body's FE `nodes`. Empty if none.
+  std::vector<std::array<int, 3>> triangles;
+  Eigen::Vector3d position_B = Eigen::Vector3d::Zero();  ///< origin of G in B, m (not fe_mesh)
+  Eigen::Matrix3d R_BG = Eigen::Matrix3d::Identity();    ///< orientation of G in B (not fe_mesh)
+  std::optional<Eigen::Vector3d> color;  ///< red, green, blue in [0, 1]; empty = viewer default
+  double opacity = 1.0;                  ///< [0, 1], 0 = invisible
+  SourceLoc loc;
+};
+
 struct BodySpec {
   std::string name;
   double mass = 0.0;                                       ///< kg
@@ -144,6 +176,9 @@ struct BodySpec {
   Eigen::Matrix3d inertia_B = Eigen::Matrix3d::Zero();  ///< about the reference point, kg m^2
   bool mass_properties_given = false;  ///< false for FE bodies whose rigid properties come from FE
   std::optional<FlexibleSpec> flexible;
+  /// Shapes drawn for the body in the 3-D view, in file order. Empty: the viewer's default
+  /// (a finite_element body is drawn as if given one {type: fe_mesh}).
+  std::vector<GeometrySpec> geometry;
   SourceLoc loc;
 };
 
@@ -301,6 +336,15 @@ struct WheelSpec {
   SourceLoc loc;
 };
 
+/// The `layout:` section: where the workbench's graph editor draws the node of each body and of
+/// the ground. Display only, ignored by the engine.
+struct LayoutSpec {
+  /// Node name (a body name or "inertial") -> scene position x, y in scene pixels (Qt scene
+  /// coordinates: x to the right, y down). Names of no body are kept (the reader warns).
+  std::map<std::string, Eigen::Vector2d> node_positions;
+  SourceLoc loc;  ///< the `layout:` key
+};
+
 struct ModelSpec {
   int format_version = 1;
   std::string name;
@@ -315,6 +359,7 @@ struct ModelSpec {
   std::vector<SurfaceSpec> surfaces;
   std::vector<ThermalSpec> thermal;
   std::vector<control::ControllerSpec> controllers;  ///< core/control/controller_spec.h
+  LayoutSpec layout;
 };
 
 /// Names of the six hinge coordinates, in storage order.

@@ -103,7 +103,31 @@ class SpecDiff {
     Matrix(w + ".xi0", a.xi0, b.xi0);
     Matrix(w + ".xi_dot0", a.xi_dot0, b.xi_dot0);
   }
+  void Geometry(const std::string& w, const GeometrySpec& a, const GeometrySpec& b) {
+    Check(w + ".type", a.type, b.type);
+    Matrix(w + ".size", a.size, b.size);
+    Check(w + ".radius", a.radius, b.radius);
+    Check(w + ".length", a.length, b.length);
+    Check(w + ".axis", a.axis, b.axis);
+    Check(w + ".mesh_file", a.mesh_file, b.mesh_file);
+    Check(w + ".mesh_scale", a.mesh_scale, b.mesh_scale);
+    Check(w + ".triangles", a.triangles, b.triangles);
+    Matrix(w + ".position", a.position_B, b.position_B);
+    Matrix(w + ".R_BG", a.R_BG, b.R_BG);
+    Check(w + ".color", a.color.has_value(), b.color.has_value());
+    if (a.color && b.color) Matrix(w + ".color", *a.color, *b.color);
+    Check(w + ".opacity", a.opacity, b.opacity);
+  }
+  void Layout(const LayoutSpec& a, const LayoutSpec& b) {
+    Check("layout.size", a.node_positions.size(), b.node_positions.size());
+    for (const auto& [name, xy] : a.node_positions) {
+      auto it = b.node_positions.find(name);
+      if (it == b.node_positions.end()) differences.push_back("layout." + name + " missing");
+      else Matrix("layout." + name, xy, it->second);
+    }
+  }
   void Spec(const ModelSpec& a, const ModelSpec& b) {
+    Layout(a.layout, b.layout);
     Check("format_version", a.format_version, b.format_version);
     Check("name", a.name, b.name);
     const SimulationSpec &sa = a.simulation, &sb = b.simulation;
@@ -124,6 +148,9 @@ class SpecDiff {
       Check(w + ".mass_properties_given", x.mass_properties_given, y.mass_properties_given);
       Check(w + ".flexible", x.flexible.has_value(), y.flexible.has_value());
       if (x.flexible && y.flexible) Flexible(w + ".flexible", *x.flexible, *y.flexible);
+      Check(w + ".geometry.size", x.geometry.size(), y.geometry.size());
+      for (size_t k = 0; k < x.geometry.size() && k < y.geometry.size(); ++k)
+        Geometry(w + ".geometry[" + std::to_string(k) + "]", x.geometry[k], y.geometry[k]);
     }
     Check("hinges.size", a.hinges.size(), b.hinges.size());
     for (size_t i = 0; i < a.hinges.size() && i < b.hinges.size(); ++i) {
