@@ -9,3 +9,7 @@ endif()
 if(FLEXDYN_HAVE_QT AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)
   add_subdirectory(plot)
 endif()
+
+if(FLEXDYN_HAVE_QT)
+  add_subdirectory(workbench)
+endif()

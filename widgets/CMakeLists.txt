@@ -14,4 +14,4 @@ target_include_directories(flexdyn_widgets SYSTEM PUBLIC ${QWT_INCLUDE_DIR})
 target_compile_definitions(flexdyn_widgets PUBLIC
   QT_DISABLE_DEPRECATED_BEFORE=0x050F00)
 target_link_libraries(flexdyn_widgets PUBLIC
-  Qt5::Core Qt5::Gui Qt5::Widgets Qt5::Svg Qt5::PrintSupport ${QWT_LIBRARY})
+  flexdyn_core Qt5::Core Qt5::Gui Qt5::Widgets Qt5::Svg Qt5::PrintSupport ${QWT_LIBRARY})

@@ -22,3 +22,12 @@ if(TARGET flexdyn-plot)
     FLEXDYN_PLOT_PATH="$<TARGET_FILE:flexdyn-plot>")
   add_dependencies(plot_figures_test flexdyn-plot)
 endif()
+
+# The workbench (app/workbench): real widgets driven by QTest events.
+if(TARGET flexdyn_workbench)
+  foreach(t workbench_edit_test workbench_graph_test workbench_files_test)
+    flexdyn_add_gui_test(${t} flexdyn_workbench)
+    target_compile_definitions(${t} PRIVATE FLEXDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})
+  endforeach()
+endif()

@@ -1,0 +1,104 @@
+// flexdyn: the desktop workbench. `flexdyn [MODEL.yaml] [--screenshot FILE]`.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QMessageBox>
+#include <QTimer>
+#include <cstdio>
+
+#include "app/workbench/autosave.h"
+#include "app/workbench/file_controller.h"
+#include "app/workbench/main_window.h"
+#include "widgets/topology_scene.h"
+
+#ifndef FLEXDYN_SAMPLES_DIR
+#define FLEXDYN_SAMPLES_DIR ""
+#endif
+
+namespace {
+
+using flexdyn::workbench::Autosaver;
+using flexdyn::workbench::MainWindow;
+
+// Samples next to the installed program, else the source tree's.
+QString FindSamplesDir() {
+  const QString beside = QCoreApplication::applicationDirPath() + "/../share/flexdyn/samples";
+  if (QDir(beside).exists()) return beside;
+  return QString(FLEXDYN_SAMPLES_DIR);
+}
+
+// Offers the recovery files a crashed session left; `policy` "ask", "yes" or "no".
+void OfferRecovery(MainWindow* window, const QString& policy) {
+  const auto files = Autosaver::FindRecoveryFiles();
+  if (files.isEmpty() || policy == "no") return;
+  const auto& newest = files.front();
+  bool restore = policy == "yes";
+  if (policy == "ask") {
+    restore = QMessageBox::question(
+                  window, "Recover unsaved work",
+                  QString("FlexDyn did not close normally. Restore the unsaved changes of %1 "
+                          "(autosaved %2)?")
+                      .arg(newest.original_path.isEmpty() ? "an untitled model" : newest.original_path,
+                           newest.saved_at.toString()),
+                  QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes;
+  }
+  if (!restore) return;
+  flexdyn::Diagnostics diagnostics;
+  if (window->document()->loadRecovered(newest.recovery_path, newest.original_path, &diagnostics)) {
+    Autosaver::Discard(newest);
+    window->showStartPage(false);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QElapsedTimer clock;
+  clock.start();
+  QApplication::setAttribute(Qt::AA_EnableHighDpiScaling);
+  QApplication::setAttribute(Qt::AA_UseHighDpiPixmaps);
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("FlexDyn");
+  QApplication::setApplicationName("flexdyn");
+  QApplication::setApplicationVersion("0.1.0");
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription("FlexDyn workbench: flexible spacecraft dynamics and control");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument("model", "model file to open (.yaml)");
+  QCommandLineOption screenshot("screenshot", "save a PNG of the window to FILE and quit", "FILE");
+  QCommandLineOption autosave("autosave-interval", "seconds between autosaves (0 = off)", "S", "60");
+  QCommandLineOption recover("recover", "recovery of unsaved work: ask, yes or no", "POLICY", "ask");
+  QCommandLineOption size("size", "window size WIDTHxHEIGHT", "WxH", "1500x900");
+  parser.addOptions({screenshot, autosave, recover, size});
+  parser.process(app);
+
+  const QStringList wh = parser.value(size).split('x');
+  MainWindow window(FindSamplesDir(), parser.value(autosave).toInt() * 1000);
+  if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
+  window.showStartPage(true);
+  if (!parser.positionalArguments().isEmpty()) {
+    if (window.files()->open(parser.positionalArguments().front())) window.showStartPage(false);
+  }
+  window.show();
+  OfferRecovery(&window, parser.isSet(screenshot) ? "no" : parser.value(recover));
+
+  if (parser.isSet(screenshot)) {
+    const QString file = parser.value(screenshot);
+    // Wait for the first compile (diagnostics, status bar), then grab the window.
+    auto* poll = new QTimer(&window);
+    QObject::connect(poll, &QTimer::timeout, &window, [&window, &clock, file, poll] {
+      if (window.document()->isCompiling()) return;
+      poll->stop();
+      window.topologyView()->fitGraph();
+      const bool ok = window.grab().save(file);
+      std::fprintf(stderr, "flexdyn: %s %s after %lld ms\n", ok ? "wrote" : "could not write",
+                   qPrintable(file), static_cast<long long>(clock.elapsed()));
+      QApplication::exit(ok ? 0 : 1);
+    });
+    poll->start(50);
+  }
+  return app.exec();
+}

@@ -1,0 +1,308 @@
+#include "app/workbench/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStackedWidget>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoView>
+
+#include "app/workbench/autosave.h"
+#include "app/workbench/file_controller.h"
+#include "app/workbench/graph_edit_controller.h"
+#include "app/workbench/spec_commands.h"
+#include "app/workbench/start_page.h"
+#include "widgets/diagnostics_view.h"
+#include "widgets/model_tree.h"
+#include "widgets/property_form.h"
+#include "widgets/topology_scene.h"
+
+namespace flexdyn::workbench {
+
+using io::SpecItem;
+using io::SpecSection;
+
+MainWindow::MainWindow(const QString& samples_dir, int autosave_ms, QWidget* parent)
+    : QMainWindow(parent), document_(new Document(this)) {
+  setObjectName("FlexDynMainWindow");
+  setAcceptDrops(true);
+  scene_ = new widgets::TopologyScene(this);
+  view_ = new widgets::TopologyView(scene_);
+  start_page_ = new StartPage(samples_dir);
+  central_ = new QStackedWidget;
+  central_->addWidget(start_page_);
+  central_->addWidget(view_);
+  setCentralWidget(central_);
+
+  files_ = new FileController(document_, this);
+  graph_edits_ = new GraphEditController(document_, scene_, this);
+  if (autosave_ms > 0) autosaver_ = new Autosaver(document_, autosave_ms, QString(), this);
+  createDocks();
+  createActions();
+
+  connect(document_, &Document::replaced, this, [this] { has_selection_ = false; });
+  connect(document_, &Document::specChanged, this, &MainWindow::onSpecChanged);
+  connect(document_, &Document::compiled, this, &MainWindow::onCompiled);
+  connect(document_, &Document::pathChanged, this, &MainWindow::updateTitle);
+  connect(document_, &Document::dirtyChanged, this, &MainWindow::updateTitle);
+  connect(files_, &FileController::message, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+  connect(graph_edits_, &GraphEditController::message, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+  connect(graph_edits_, &GraphEditController::itemCreated, this, [this](const SpecItem& item) { select(item); });
+  connect(files_, &FileController::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
+  connect(scene_, &widgets::TopologyScene::selectionRequested, this, &MainWindow::selectFromGraph);
+  connect(start_page_, &StartPage::openRequested, this, [this](const QString& path) {
+    if (files_->open(path)) showStartPage(false);
+  });
+  connect(start_page_, &StartPage::newRequested, this, [this] {
+    files_->newDocument();
+    showStartPage(false);
+  });
+  rebuildRecentMenu();
+  onSpecChanged();
+  updateTitle();
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createDocks() {
+  auto dock = [this](const QString& title, const QString& name, QWidget* widget, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(widget);
+    addDockWidget(area, d);
+    return d;
+  };
+  tree_ = new widgets::ModelTree;
+  dock("Model", "modelDock", tree_, Qt::LeftDockWidgetArea);
+  form_ = new widgets::PropertyForm;
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(form_);
+  scroll->setWidgetResizable(true);
+  scroll->setMinimumWidth(380);
+  QDockWidget* properties = dock("Properties", "propertiesDock", scroll, Qt::RightDockWidgetArea);
+  diagnostics_ = new widgets::DiagnosticsView;
+  dock("Diagnostics", "diagnosticsDock", diagnostics_, Qt::BottomDockWidgetArea);
+  undo_view_ = new QUndoView(document_->undoStack());
+  undo_view_->setEmptyLabel("<opened>");
+  QDockWidget* history = dock("Undo history", "undoDock", undo_view_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(properties, history);
+  properties->raise();
+
+  connect(tree_, &widgets::ModelTree::itemSelected, this, [this](const SpecItem& item) { select(item); });
+  connect(form_, &widgets::PropertyForm::fieldEdited, this, &MainWindow::onFieldEdited);
+  connect(form_, &widgets::PropertyForm::inputError, this, [this](const QString& m) {
+    if (!m.isEmpty()) statusBar()->showMessage(m, 8000);
+  });
+  connect(diagnostics_, &widgets::DiagnosticsView::diagnosticActivated, this, &MainWindow::selectDiagnostic);
+}
+
+void MainWindow::createActions() {
+  QMenu* file = menuBar()->addMenu("&File");
+  file->addAction("&New", this, [this] {
+    files_->newDocument();
+    showStartPage(false);
+  }, QKeySequence::New);
+  file->addAction("&Open...", this, [this] {
+    files_->openDialog();
+    if (!document_->path().isEmpty()) showStartPage(false);
+  }, QKeySequence::Open);
+  recent_menu_ = file->addMenu("Open &recent");
+  file->addAction("&Save", files_, &FileController::save, QKeySequence::Save);
+  file->addAction("Save &as...", files_, &FileController::saveAs, QKeySequence::SaveAs);
+  file->addAction("Re&vert", files_, &FileController::revert);
+  file->addAction("&Export YAML (all inline)...", this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Export YAML", QString(), "YAML (*.yaml)");
+    if (!path.isEmpty()) files_->exportYaml(path);
+  });
+  file->addSeparator();
+  file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  QAction* undo = document_->undoStack()->createUndoAction(this, "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = document_->undoStack()->createRedoAction(this, "&Redo");
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  auto selected_body = [this]() -> QString {
+    if (!has_selection_) return QString();
+    const ModelSpec& spec = document_->spec();
+    if (selected_.section == SpecSection::kBody) return QString::fromStdString(spec.bodies[selected_.index].name);
+    return QString();
+  };
+  QAction* add_body = edit->addAction("Add &body", this, [this] {
+    graph_edits_->addBody(view_->mapToScene(view_->viewport()->rect().center()));
+    showStartPage(false);
+  });
+  add_body->setShortcut(QKeySequence("Ctrl+B"));
+  QAction* add_sensor = edit->addAction("Add &sensor to the selected body", this, [this, selected_body] {
+    if (!selected_body().isEmpty()) graph_edits_->addSensor(selected_body());
+  });
+  QAction* add_wheel = edit->addAction("Add &wheel to the selected body", this, [this, selected_body] {
+    if (!selected_body().isEmpty()) graph_edits_->addWheel(selected_body());
+  });
+  add_wheel->setShortcut(QKeySequence("Ctrl+W"));
+  QAction* remove = edit->addAction("&Delete selected", this, [this] {
+    if (has_selection_ && selected_.index >= 0) graph_edits_->deleteItem(selected_, true);
+  });
+  remove->setShortcut(QKeySequence::Delete);
+  remove->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  tree_->addAction(remove);
+  QAction* tidy = edit->addAction("&Tidy layout", graph_edits_, &GraphEditController::tidy);
+
+  view_menu_ = menuBar()->addMenu("&View");
+  view_menu_->addAction("&Start page", this, [this] { showStartPage(true); });
+  view_menu_->addAction("&Fit graph", view_, &widgets::TopologyView::fitGraph);
+  view_menu_->addSeparator();
+  for (QDockWidget* d : findChildren<QDockWidget*>()) view_menu_->addAction(d->toggleViewAction());
+
+  QToolBar* bar = addToolBar("Edit");
+  bar->setObjectName("editToolBar");
+  bar->addAction(undo);
+  bar->addAction(redo);
+  bar->addSeparator();
+  bar->addAction(add_body);
+  bar->addAction(add_sensor);
+  bar->addAction(add_wheel);
+  bar->addAction(tidy);
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recent_menu_->clear();
+  const QStringList recent = files_->recentFiles();
+  for (const QString& path : recent)
+    recent_menu_->addAction(path, this, [this, path] {
+      if (files_->open(path)) showStartPage(false);
+    });
+  recent_menu_->setEnabled(!recent.isEmpty());
+  start_page_->setRecentFiles(recent);
+}
+
+void MainWindow::showStartPage(bool show) {
+  central_->setCurrentWidget(show ? static_cast<QWidget*>(start_page_) : view_);
+  if (!show) view_->fitGraph();
+}
+
+void MainWindow::updateTitle() {
+  setWindowTitle(QString("%1%2 - FlexDyn").arg(document_->displayName(), document_->isDirty() ? " *" : ""));
+}
+
+void MainWindow::onSpecChanged() {
+  const ModelSpec& spec = document_->spec();
+  tree_->setSpec(spec);
+  if (!has_selection_ && !spec.bodies.empty()) {  // a model was opened: show its first body
+    select({SpecSection::kBody, 0});
+    return;
+  }
+  if (has_selection_ && (selected_.index < io::SectionSize(spec, selected_.section))) {
+    form_->showItem(spec, selected_);
+  } else {
+    has_selection_ = false;
+    form_->clearItem();
+  }
+}
+
+void MainWindow::onCompiled() {
+  const Diagnostics& diags = document_->diagnostics();
+  diagnostics_->setDiagnostics(diags);
+  const std::shared_ptr<const Model> model = document_->model();
+  statusBar()->showMessage(
+      model ? QString("Model compiles: %1 bodies, %2 hinges, %3 states%4")
+                  .arg(model->num_bodies()).arg(model->num_hinges()).arg(model->num_states())
+                  .arg(diags.num_warnings() ? QString(", %1 warning(s)").arg(diags.num_warnings()) : "")
+            : QString("%1 error(s): the model cannot run until they are fixed").arg(diags.num_errors()));
+  if (!has_selection_) return;
+  const std::string path = io::ItemPath(document_->spec(), selected_);
+  QStringList messages;
+  for (const Diagnostic& d : diags.items())
+    if (d.severity != Severity::kNote && d.field.compare(0, path.size(), path) == 0)
+      messages << QString::fromStdString(d.message);
+  form_->setMessages(messages);
+}
+
+void MainWindow::select(const SpecItem& item, const std::string& field_key) {
+  if (selecting_) return;
+  selecting_ = true;
+  selected_ = item;
+  has_selection_ = true;
+  const ModelSpec& spec = document_->spec();
+  tree_->selectItem(item);
+  const QString name = QString::fromStdString(io::ItemName(spec, item));
+  if (item.section == SpecSection::kBody) scene_->selectItem("body", name);
+  else if (item.section == SpecSection::kHinge) scene_->selectItem("hinge", name);
+  else scene_->selectItem("", "");
+  form_->showItem(spec, item);
+  onCompiled();  // the item's messages
+  if (!field_key.empty()) {
+    std::string key = field_key;
+    if (!form_->editorFor(key))
+      for (const io::FieldDescriptor& f : io::SectionFields(item.section))
+        if (f.key.compare(0, key.size(), key) == 0) {
+          key = f.key;
+          break;
+        }
+    form_->focusField(key);
+  }
+  selecting_ = false;
+}
+
+void MainWindow::selectFromGraph(const QString& kind, const QString& name) {
+  const SpecSection section = kind == "body" ? SpecSection::kBody : SpecSection::kHinge;
+  if (kind.isEmpty()) return;
+  const int n = io::SectionSize(document_->spec(), section);
+  for (int i = 0; i < n; ++i)
+    if (io::ItemName(document_->spec(), {section, i}) == name.toStdString()) return select({section, i});
+}
+
+void MainWindow::selectDiagnostic(const QString& field_path) {
+  SpecItem item;
+  std::string key;
+  if (io::ResolveFieldPath(document_->spec(), field_path.toStdString(), &item, &key)) select(item, key);
+}
+
+void MainWindow::onFieldEdited(const SpecItem& item, const io::FieldDescriptor* field,
+                               const io::FieldValue& value, int session) {
+  if (field->key == "name" && item.section != SpecSection::kModel) {
+    graph_edits_->rename(item, QString::fromStdString(std::get<std::string>(value)));
+    return;
+  }
+  PushFieldEdit(document_, item, *field, value, session);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!files_->maybeDiscard()) {
+    event->ignore();
+    return;
+  }
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile() && files_->open(url.toLocalFile())) {
+      showStartPage(false);
+      break;
+    }
+}
+
+}  // namespace flexdyn::workbench

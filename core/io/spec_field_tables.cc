@@ -1,0 +1,492 @@
+// Field tables of the editable ModelSpec sections. Keys, units, ranges, defaults and help text
+// follow docs/model-format.md (tests/unit/io/spec_fields_test.cc checks every key is documented).
+#include <algorithm>
+#include <cmath>
+
+#include "core/io/spec_field_tables.h"
+#include "core/kinematics/rotation.h"
+
+namespace flexdyn::io {
+namespace {
+
+// Accessors are written once as a reference into the spec; the const getter reuses it (it
+// only reads through the reference).
+template <typename T>
+using RefFn = T& (*)(ModelSpec&, int);
+
+template <typename T>
+FieldValue Read(RefFn<T> ref, const ModelSpec& spec, int i) {
+  return ref(const_cast<ModelSpec&>(spec), i);
+}
+
+FieldDescriptor Quantity(std::string key, std::string label, Dimension dimension, RefFn<double> ref,
+                         std::string help) {
+  FieldDescriptor f;
+  f.key = std::move(key);
+  f.label = std::move(label);
+  f.kind = dimension == kDimensionless ? FieldKind::kNumber : FieldKind::kQuantity;
+  f.dimension = dimension;
+  f.help = std::move(help);
+  f.get = [ref](const ModelSpec& s, int i) { return Read(ref, s, i); };
+  f.set = [ref](ModelSpec* s, int i, const FieldValue& v) { ref(*s, i) = std::get<double>(v); };
+  return f;
+}
+
+FieldDescriptor Min(FieldDescriptor f, double min, bool exclusive) {
+  f.min = min;
+  f.min_exclusive = exclusive;
+  return f;
+}
+
+FieldDescriptor Range(FieldDescriptor f, double min, double max) {
+  f.min = min;
+  f.max = max;
+  return f;
+}
+
+FieldDescriptor Group(FieldDescriptor f, std::string group) {
+  f.group = std::move(group);
+  return f;
+}
+
+FieldDescriptor Flag(std::string key, std::string label, RefFn<bool> ref, std::string help) {
+  FieldDescriptor f;
+  f.key = std::move(key);
+  f.label = std::move(label);
+  f.kind = FieldKind::kBool;
+  f.help = std::move(help);
+  f.get = [ref](const ModelSpec& s, int i) { return Read(ref, s, i); };
+  f.set = [ref](ModelSpec* s, int i, const FieldValue& v) { ref(*s, i) = std::get<bool>(v); };
+  return f;
+}
+
+FieldDescriptor Text(std::string key, std::string label, RefFn<std::string> ref, std::string help) {
+  FieldDescriptor f;
+  f.key = std::move(key);
+  f.label = std::move(label);
+  f.kind = FieldKind::kText;
+  f.help = std::move(help);
+  f.get = [ref](const ModelSpec& s, int i) { return Read(ref, s, i); };
+  f.set = [ref](ModelSpec* s, int i, const FieldValue& v) { ref(*s, i) = std::get<std::string>(v); };
+  return f;
+}
+
+/// A reference to the items of another section, by name.
+FieldDescriptor NameRef(std::string key, std::string label, SpecSection of, bool inertial,
+                        RefFn<std::string> ref, std::string help) {
+  FieldDescriptor f = Text(std::move(key), std::move(label), ref, std::move(help));
+  f.kind = FieldKind::kChoice;
+  f.choices_from = of;
+  f.choices_include_inertial = inertial;
+  return f;
+}
+
+FieldDescriptor Vector(std::string key, std::string label, Dimension dimension,
+                       RefFn<Eigen::Vector3d> ref, std::string help) {
+  FieldDescriptor f;
+  f.key = std::move(key);
+  f.label = std::move(label);
+  f.kind = FieldKind::kVector3;
+  f.dimension = dimension;
+  f.help = std::move(help);
+  f.get = [ref](const ModelSpec& s, int i) { return Read(ref, s, i); };
+  f.set = [ref](ModelSpec* s, int i, const FieldValue& v) {
+    ref(*s, i) = std::get<Eigen::Vector3d>(v);
+  };
+  return f;
+}
+
+/// A choice stored as an enum or int: get/set convert through the choice's position.
+template <typename Get, typename Set>
+FieldDescriptor Choice(std::string key, std::string label, std::vector<std::string> choices,
+                       Get get, Set set, std::string help) {
+  FieldDescriptor f;
+  f.key = std::move(key);
+  f.label = std::move(label);
+  f.kind = FieldKind::kChoice;
+  f.choices = choices;
+  f.help = std::move(help);
+  f.get = [get, choices](const ModelSpec& s, int i) {
+    const int k = get(s, i);
+    return FieldValue(k >= 0 && k < static_cast<int>(choices.size()) ? choices[k] : "");
+  };
+  f.set = [set, choices](ModelSpec* s, int i, const FieldValue& v) {
+    const std::string& text = std::get<std::string>(v);
+    for (size_t k = 0; k < choices.size(); ++k)
+      if (choices[k] == text) set(s, i, static_cast<int>(k));
+  };
+  return f;
+}
+
+std::vector<std::string> SequenceNames() {
+  std::vector<std::string> names;
+  for (int k = 1; k <= 12; ++k) names.push_back(kinematics::ToString(kinematics::EulerSequence(k)));
+  return names;
+}
+
+/// Misalignment R_BP0 edited as the angles of sequence 123 (the file's default form).
+FieldDescriptor Misalignment(std::string key, RefFn<Eigen::Matrix3d> ref) {
+  FieldDescriptor f;
+  f.key = std::move(key);
+  f.label = "Misalignment (123)";
+  f.kind = FieldKind::kVector3;
+  f.dimension = kAngle;
+  f.help = "orientation R_BP0 of the triad in B, as angles of the sequence 123";
+  f.get = [ref](const ModelSpec& s, int i) {
+    const Eigen::Matrix3d& R = ref(const_cast<ModelSpec&>(s), i);
+    return FieldValue(kinematics::CalcEulerAngles(kinematics::EulerSequence::k123, R));
+  };
+  f.set = [ref](ModelSpec* s, int i, const FieldValue& v) {
+    ref(*s, i) = kinematics::CalcRotationMatrix<double>(kinematics::EulerSequence::k123,
+                                                        std::get<Eigen::Vector3d>(v));
+  };
+  return f;
+}
+
+constexpr Dimension kGravParameter{3, 0, -2, 0};
+constexpr Dimension kAcceleration{1, 0, -2, 0};
+
+}  // namespace
+
+std::vector<FieldDescriptor> MakeModelFields() {
+  return {Text("name", "Name", [](ModelSpec& s, int) -> std::string& { return s.name; },
+               "model name shown in the GUI and results")};
+}
+
+std::vector<FieldDescriptor> MakeSimulationFields() {
+  using S = ModelSpec;
+  return {
+      Min(Quantity("t_end", "End time", kTime, [](S& s, int) -> double& { return s.simulation.t_end; },
+                   "end time, > 0"), 0.0, true),
+      Min(Quantity("output_step", "Output step", kTime,
+                   [](S& s, int) -> double& { return s.simulation.output_step; },
+                   "output interval, > 0"), 0.0, true),
+      Range(Quantity("rtol", "Relative tolerance", kDimensionless,
+                     [](S& s, int) -> double& { return s.simulation.rtol; },
+                     "relative tolerance of the integrator, 0 < rtol < 1"), 0.0, 1.0),
+      Min(Quantity("atol", "Absolute tolerance", kDimensionless,
+                   [](S& s, int) -> double& { return s.simulation.atol; },
+                   "absolute tolerance, > 0"), 0.0, true),
+      Min(Quantity("max_step", "Largest step", kTime,
+                   [](S& s, int) -> double& { return s.simulation.max_step; },
+                   "largest internal step, >= 0; 0 = no limit"), 0.0, false),
+      Choice("method", "Method", {"bdf", "adams"},
+             [](const S& s, int) { return static_cast<int>(s.simulation.method); },
+             [](S* s, int, int k) { s->simulation.method = IntegrationMethod(k); },
+             "CVODE method: Adams-Moulton (non-stiff) or BDF (stiff, e.g. stiff modes)"),
+  };
+}
+
+std::vector<FieldDescriptor> MakeEnvironmentFields() {
+  using S = ModelSpec;
+  std::vector<FieldDescriptor> fields;
+  FieldDescriptor has_gravity = Flag(
+      "uniform_gravity", "Uniform gravity", [](S& s, int) -> bool& {
+        static thread_local bool v;  // presence of the optional, read through get/set below
+        v = s.environment.uniform_gravity_N.has_value();
+        return v;
+      }, "a uniform field g along N");
+  has_gravity.set = [](S* s, int, const FieldValue& v) {
+    if (!std::get<bool>(v)) s->environment.uniform_gravity_N.reset();
+    else if (!s->environment.uniform_gravity_N) s->environment.uniform_gravity_N = Eigen::Vector3d(0, 0, -9.80665);
+  };
+  fields.push_back(has_gravity);
+  FieldDescriptor g = Vector("uniform_gravity.value", "g (in N)", kAcceleration,
+                             [](S& s, int) -> Eigen::Vector3d& {
+                               static thread_local Eigen::Vector3d none = Eigen::Vector3d::Zero();
+                               return s.environment.uniform_gravity_N ? *s.environment.uniform_gravity_N : none;
+                             }, "a uniform field g along N");
+  g.applies = [](const S& s, int) { return s.environment.uniform_gravity_N.has_value(); };
+  fields.push_back(g);
+
+  FieldDescriptor has_central = Flag(
+      "central_body", "Central body", [](S& s, int) -> bool& {
+        static thread_local bool v;
+        v = s.environment.central_body.has_value();
+        return v;
+      }, "central-body gravity with the gravity-gradient force, torque and modal forces");
+  has_central.set = [](S* s, int, const FieldValue& v) {
+    if (!std::get<bool>(v)) {
+      s->environment.central_body.reset();
+    } else if (!s->environment.central_body) {
+      s->environment.central_body = CentralBodySpec{};
+      s->environment.central_body->orbit.radius = 7.0e6;
+    }
+  };
+  fields.push_back(has_central);
+  auto central = [](S& s) -> CentralBodySpec& {
+    static thread_local CentralBodySpec none;
+    return s.environment.central_body ? *s.environment.central_body : none;
+  };
+  static CentralBodySpec& (*cb)(S&) = central;
+  auto on_central = [](const S& s, int) { return s.environment.central_body.has_value(); };
+  std::vector<FieldDescriptor> cbf = {
+      Min(Quantity("central_body.mu", "mu", kGravParameter, [](S& s, int) -> double& { return cb(s).mu; },
+                   "gravitational parameter G M of the central body"), 0.0, true),
+      Min(Quantity("central_body.radius", "Radius", kLength,
+                   [](S& s, int) -> double& { return cb(s).radius; },
+                   "radius of the central body: its shadow, and the altitude of the atmosphere"), 0.0, true),
+      Choice("central_body.orbit.type", "Orbit", {"circular", "keplerian"},
+             [](const S& s, int) { return static_cast<int>(cb(const_cast<S&>(s)).orbit.type); },
+             [](S* s, int, int k) { cb(*s).orbit.type = OrbitSpec::Type(k); },
+             "the reference orbit of the origin of N"),
+      Min(Quantity("central_body.orbit.radius", "Orbit radius", kLength,
+                   [](S& s, int) -> double& { return cb(s).orbit.radius; },
+                   "orbit radius R0 (from the centre of the central body), > 0"), 0.0, true),
+      Quantity("central_body.orbit.semi_major_axis", "Semi-major axis", kLength,
+               [](S& s, int) -> double& { return cb(s).orbit.semi_major_axis; }, "a > 0"),
+      Quantity("central_body.orbit.eccentricity", "Eccentricity", kDimensionless,
+               [](S& s, int) -> double& { return cb(s).orbit.eccentricity; },
+               "e, 0 <= e < 1 (closed orbits only)"),
+      Quantity("central_body.orbit.inclination", "Inclination", kAngle,
+               [](S& s, int) -> double& { return cb(s).orbit.inclination; },
+               "inclination of the orbit plane to the x-y plane of N"),
+      Quantity("central_body.orbit.raan", "RAAN", kAngle, [](S& s, int) -> double& { return cb(s).orbit.raan; },
+               "right ascension of the ascending node, from the x axis of N"),
+      Quantity("central_body.orbit.arg_latitude", "Argument of latitude", kAngle,
+               [](S& s, int) -> double& { return cb(s).orbit.arg_latitude0; },
+               "argument of latitude u0 of the origin at t = 0"),
+      Quantity("central_body.orbit.arg_periapsis", "Argument of periapsis", kAngle,
+               [](S& s, int) -> double& { return cb(s).orbit.arg_periapsis; },
+               "argument of periapsis, from the ascending node"),
+      Quantity("central_body.orbit.true_anomaly", "True anomaly", kAngle,
+               [](S& s, int) -> double& { return cb(s).orbit.true_anomaly0; },
+               "true anomaly of the origin at t = 0"),
+  };
+  // Each orbit type has its own elements (the writer writes only those).
+  const std::vector<std::string> circular_only = {"central_body.orbit.radius", "central_body.orbit.arg_latitude"};
+  const std::vector<std::string> keplerian_only = {
+      "central_body.orbit.semi_major_axis", "central_body.orbit.eccentricity",
+      "central_body.orbit.arg_periapsis", "central_body.orbit.true_anomaly"};
+  for (FieldDescriptor& f : cbf) {
+    f.group = "central body";
+    f.applies = on_central;
+    for (int type = 0; type < 2; ++type) {
+      const auto& only = type == 0 ? circular_only : keplerian_only;
+      if (std::find(only.begin(), only.end(), f.key) == only.end()) continue;
+      f.applies = [type](const S& s, int) {
+        return s.environment.central_body && static_cast<int>(s.environment.central_body->orbit.type) == type;
+      };
+    }
+    fields.push_back(std::move(f));
+  }
+  return fields;
+}
+
+std::vector<FieldDescriptor> MakeBodyFields() {
+  using S = ModelSpec;
+  std::vector<FieldDescriptor> fields = {
+      Text("name", "Name", [](S& s, int i) -> std::string& { return s.bodies[i].name; },
+           "unique body name"),
+      Min(Quantity("mass", "Mass", kMass, [](S& s, int i) -> double& { return s.bodies[i].mass; },
+                   "total mass, > 0"), 0.0, true),
+      Vector("first_moment", "First moment", kFirstMoment,
+             [](S& s, int i) -> Eigen::Vector3d& { return s.bodies[i].first_moment_B; },
+             "integral of rho dm over the body, in B (mass times the centre of mass)"),
+  };
+  const char* keys[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+  const int rows[6] = {0, 1, 2, 0, 0, 1}, cols[6] = {0, 1, 2, 1, 2, 2};
+  for (int k = 0; k < 6; ++k) {
+    FieldDescriptor f = Quantity(std::string("inertia.") + keys[k], std::string("J ") + keys[k],
+                                 kInertia, nullptr,
+                                 "inertia matrix entry about the reference point, in B (off-diagonal "
+                                 "entries as they appear in the matrix)");
+    const int r = rows[k], c = cols[k];
+    f.get = [r, c](const S& s, int i) { return FieldValue(s.bodies[i].inertia_B(r, c)); };
+    f.set = [r, c](S* s, int i, const FieldValue& v) {
+      s->bodies[i].inertia_B(r, c) = s->bodies[i].inertia_B(c, r) = std::get<double>(v);
+      s->bodies[i].mass_properties_given = true;
+    };
+    if (k < 3) f.min = 0.0;
+    fields.push_back(Group(f, "inertia"));
+  }
+  return fields;
+}
+
+namespace {
+
+std::vector<FieldDescriptor> HingePointFields(const std::string& side) {
+  using S = ModelSpec;
+  const bool p = side == "p";
+  std::vector<FieldDescriptor> fields;
+  FieldDescriptor body = NameRef(side + ".body", "Body", SpecSection::kBody, true,
+                                 p ? RefFn<std::string>([](S& s, int i) -> std::string& { return s.hinges[i].p.body; })
+                                   : RefFn<std::string>([](S& s, int i) -> std::string& { return s.hinges[i].q.body; }),
+                                 "a body name or inertial");
+  fields.push_back(body);
+  fields.push_back(Vector(side + ".position", "Position", kLength,
+                          p ? RefFn<Eigen::Vector3d>([](S& s, int i) -> Eigen::Vector3d& { return s.hinges[i].p.position_B; })
+                            : RefFn<Eigen::Vector3d>([](S& s, int i) -> Eigen::Vector3d& { return s.hinges[i].q.position_B; }),
+                          "undeformed position of the point from the body reference point, in B"));
+  fields.push_back(Misalignment(side + ".misalignment",
+                                p ? RefFn<Eigen::Matrix3d>([](S& s, int i) -> Eigen::Matrix3d& { return s.hinges[i].p.R_BP0; })
+                                  : RefFn<Eigen::Matrix3d>([](S& s, int i) -> Eigen::Matrix3d& { return s.hinges[i].q.R_BP0; })));
+  for (FieldDescriptor& f : fields) f.group = side + " point";
+  return fields;
+}
+
+std::vector<FieldDescriptor> CoordinateFields(int k) {
+  using S = ModelSpec;
+  const std::string name = kHingeCoordinateNames[k];
+  const bool angle = k < 3;
+  const Dimension value_dim = angle ? kAngle : kLength;
+  const Dimension rate_dim = angle ? kAngularRate : kVelocity;
+  const Dimension stiffness_dim = angle ? kRotationalStiffness : kTranslationalStiffness;
+  const Dimension damping_dim = angle ? kRotationalDamping : kTranslationalDamping;
+  const std::string base = "coordinates." + name + ".";
+  auto coord = [k](const S& s, int i) -> const CoordinateSpec& { return s.hinges[i].coordinates[k]; };
+  auto number = [&](const std::string& key, const std::string& label, Dimension dim,
+                    double CoordinateSpec::*member, const std::string& help) {
+    FieldDescriptor f = Quantity(base + key, label, dim, nullptr, help);
+    f.get = [k, member](const S& s, int i) { return FieldValue(s.hinges[i].coordinates[k].*member); };
+    f.set = [k, member](S* s, int i, const FieldValue& v) {
+      s->hinges[i].coordinates[k].*member = std::get<double>(v);
+    };
+    return f;
+  };
+  auto spring = [&](const std::string& key, const std::string& label, Dimension dim,
+                    double SpringSpec::*member, const std::string& help) {
+    FieldDescriptor f = Quantity(base + "spring." + key, label, dim, nullptr, help);
+    f.get = [k, member](const S& s, int i) {
+      return FieldValue(s.hinges[i].coordinates[k].spring.*member);
+    };
+    f.set = [k, member](S* s, int i, const FieldValue& v) {
+      SpringSpec& sp = s->hinges[i].coordinates[k].spring;
+      sp.*member = std::get<double>(v);
+      sp.present = sp.stiffness != 0.0 || sp.damping != 0.0 || sp.neutral != 0.0 || !sp.table_x.empty();
+    };
+    f.applies = [coord](const S& s, int i) { return coord(s, i).mode == CoordinateMode::kFree; };
+    return f;
+  };
+  std::vector<FieldDescriptor> fields = {
+      Choice(base + "mode", "Mode", {"free", "locked", "prescribed", "commanded"},
+             [k](const S& s, int i) { return static_cast<int>(s.hinges[i].coordinates[k].mode); },
+             [k](S* s, int i, int m) { s->hinges[i].coordinates[k].mode = CoordinateMode(m); },
+             "free, locked, prescribed (a function of time) or commanded (by a controller)"),
+      number("initial", "Initial", value_dim, &CoordinateSpec::initial,
+             "free, commanded: initial value; locked: the fixed value"),
+      number("rate", "Rate", rate_dim, &CoordinateSpec::rate, "free, commanded: initial rate"),
+      spring("stiffness", "Spring stiffness", stiffness_dim, &SpringSpec::stiffness,
+             "linear spring on the free coordinate"),
+      spring("damping", "Damping", damping_dim, &SpringSpec::damping, "viscous damping"),
+      spring("neutral", "Neutral", value_dim, &SpringSpec::neutral, "free length / neutral angle"),
+  };
+  fields[1].applies = [coord](const S& s, int i) { return coord(s, i).mode != CoordinateMode::kPrescribed; };
+  fields[2].applies = [coord](const S& s, int i) {
+    const CoordinateMode m = coord(s, i).mode;
+    return m == CoordinateMode::kFree || m == CoordinateMode::kCommanded;
+  };
+  for (FieldDescriptor& f : fields) f.group = name;
+  return fields;
+}
+
+}  // namespace
+
+std::vector<FieldDescriptor> MakeHingeFields() {
+  using S = ModelSpec;
+  std::vector<FieldDescriptor> fields = {
+      Text("name", "Name", [](S& s, int i) -> std::string& { return s.hinges[i].name; },
+           "unique hinge name"),
+      Choice("sequence", "Euler sequence", SequenceNames(),
+             [](const S& s, int i) { return static_cast<int>(s.hinges[i].sequence) - 1; },
+             [](S* s, int i, int k) { s->hinges[i].sequence = kinematics::EulerSequence(k + 1); },
+             "Euler sequence of the rotation coordinates"),
+  };
+  FieldDescriptor type;
+  type.key = "type";
+  type.label = "Type";
+  type.kind = FieldKind::kChoice;
+  type.choices = HingeTypeNames();
+  type.help = "shorthand that sets the coordinate modes";
+  type.get = [](const S& s, int i) { return FieldValue(HingeTypeName(s.hinges[i])); };
+  type.set = [](S* s, int i, const FieldValue& v) {
+    SetHingeType(&s->hinges[i], std::get<std::string>(v));
+  };
+  fields.push_back(type);
+  for (const char* side : {"p", "q"})
+    for (FieldDescriptor& f : HingePointFields(side)) fields.push_back(std::move(f));
+  for (int k = 0; k < 6; ++k)
+    for (FieldDescriptor& f : CoordinateFields(k)) fields.push_back(std::move(f));
+  return fields;
+}
+
+std::vector<FieldDescriptor> MakeSensorFields() {
+  using S = ModelSpec;
+  return {
+      Text("name", "Name", [](S& s, int i) -> std::string& { return s.sensors[i].name; },
+           "unique sensor name (used in column names and by loads)"),
+      NameRef("body", "Body", SpecSection::kBody, false,
+              [](S& s, int i) -> std::string& { return s.sensors[i].point.body; }, "a body (not inertial)"),
+      Vector("position", "Position", kLength,
+             [](S& s, int i) -> Eigen::Vector3d& { return s.sensors[i].point.position_B; },
+             "undeformed position of the point from the body reference point, in B"),
+      Misalignment("misalignment", [](S& s, int i) -> Eigen::Matrix3d& { return s.sensors[i].point.R_BP0; }),
+  };
+}
+
+std::vector<FieldDescriptor> MakeWheelFields() {
+  using S = ModelSpec;
+  using W = WheelSpec;
+  auto num = [](const std::string& key, const std::string& label, Dimension dim, double W::*m,
+                const std::string& help) {
+    FieldDescriptor f = Quantity(key, label, dim, nullptr, help);
+    f.get = [m](const S& s, int i) { return FieldValue(s.wheels[i].*m); };
+    f.set = [m](S* s, int i, const FieldValue& v) { s->wheels[i].*m = std::get<double>(v); };
+    f.min = 0.0;
+    return f;
+  };
+  auto flag = [](const std::string& key, const std::string& label, bool W::*m, const std::string& help) {
+    FieldDescriptor f = Flag(key, label, nullptr, help);
+    f.get = [m](const S& s, int i) { return FieldValue(s.wheels[i].*m); };
+    f.set = [m](S* s, int i, const FieldValue& v) { s->wheels[i].*m = std::get<bool>(v); };
+    return f;
+  };
+  std::vector<FieldDescriptor> fields = {
+      Text("name", "Name", [](S& s, int i) -> std::string& { return s.wheels[i].name; },
+           "unique wheel name (names states and result columns)"),
+      NameRef("sensor", "Sensor", SpecSection::kSensor, false,
+              [](S& s, int i) -> std::string& { return s.wheels[i].sensor; },
+              "the sensor point the wheel sits at"),
+      Choice("spin_axis", "Spin axis", {"l", "m", "n"},
+             [](const S& s, int i) { return s.wheels[i].spin_axis; },
+             [](S* s, int i, int k) { s->wheels[i].spin_axis = k; }, "spin axis along the sensor triad"),
+      num("spin_inertia", "Spin inertia", kInertia, &W::spin_inertia, "J_s, about the spin axis, > 0"),
+      num("transverse_inertia", "Transverse inertia", kInertia, &W::transverse_inertia,
+          "J_T, about any axis through the rotor centre perpendicular to the spin axis"),
+      num("mass", "Mass", kMass, &W::mass, "rotor mass (used with inertia_in_body: false)"),
+      flag("inertia_in_body", "Inertia in body", &W::inertia_in_body,
+           "true: the body's mass properties already include the locked wheel"),
+      flag("constant_speed", "Constant speed", &W::constant_speed,
+           "true: the spin rate stays at initial_speed (a gyroscopic wheel)"),
+      num("initial_speed", "Initial speed", kAngularRate, &W::initial_speed,
+          "spin rate at t = 0, relative to the sensor triad"),
+      num("initial_angle", "Initial angle", kAngle, &W::initial_angle, "rotor angle at t = 0"),
+      num("max_torque", "Torque limit", kTorque, &W::max_torque, "the motor torque is clipped; 0 = none"),
+      num("max_speed", "Speed limit", kAngularRate, &W::max_speed,
+          "the motor stops pushing the wheel faster; 0 = none"),
+      num("viscous_friction", "Viscous friction", kRotationalDamping, &W::viscous_friction,
+          "bearing friction c theta_dot"),
+      num("coulomb_friction", "Coulomb friction", kTorque, &W::coulomb_friction,
+          "bearing friction T_c tanh(theta_dot / coulomb_speed)"),
+      num("coulomb_speed", "Coulomb speed", kAngularRate, &W::coulomb_speed,
+          "smoothing speed of the Coulomb friction sign"),
+      num("static_imbalance", "Static imbalance", kFirstMoment, &W::static_imbalance,
+          "U_s: a radial force U_s theta_dot^2 at the point"),
+      num("dynamic_imbalance", "Dynamic imbalance", kInertia, &W::dynamic_imbalance,
+          "U_d: a transverse torque U_d theta_dot^2"),
+  };
+  fields[3].min_exclusive = true;  // spin_inertia > 0
+  fields[8].min.reset();           // initial_speed has a sign
+  fields[9].min.reset();
+  return fields;
+}
+
+std::vector<FieldDescriptor> MakeNameOnlyFields(SpecSection section) {
+  using S = ModelSpec;
+  if (section == SpecSection::kLoad)
+    return {Text("name", "Name", [](S& s, int i) -> std::string& { return s.loads[i].name; }, "load name")};
+  return {Text("name", "Name", [](S& s, int i) -> std::string& { return s.controllers[i].name; },
+               "controller name")};
+}
+
+}  // namespace flexdyn::io

@@ -1,0 +1,19 @@
+#pragma once
+// The per-section field tables behind io::SectionFields (core/io/spec_fields.h). Internal to io.
+#include <vector>
+
+#include "core/io/spec_fields.h"
+
+namespace flexdyn::io {
+
+std::vector<FieldDescriptor> MakeModelFields();
+std::vector<FieldDescriptor> MakeSimulationFields();
+std::vector<FieldDescriptor> MakeEnvironmentFields();
+std::vector<FieldDescriptor> MakeBodyFields();
+std::vector<FieldDescriptor> MakeHingeFields();
+std::vector<FieldDescriptor> MakeSensorFields();
+std::vector<FieldDescriptor> MakeWheelFields();
+/// Sections edited by name only so far (loads, controllers).
+std::vector<FieldDescriptor> MakeNameOnlyFields(SpecSection section);
+
+}  // namespace flexdyn::io

@@ -1,0 +1,115 @@
+#pragma once
+// Field descriptions of the editable ModelSpec: one entry per model-file field (key as in the
+// file, label, unit dimension, range, default, one-line help from docs/model-format.md) with a
+// getter and a setter on the spec. The workbench generates its property editors from these
+// tables (as ParaView builds panels from proxy descriptions), so adding a field to the format is
+// one entry here. Values typed as text ("5 rpm", "30 deg") are converted by the model file's own
+// unit code (ParseQuantity), so the editor and the reader accept and reject the same strings.
+
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/io/units.h"
+#include "core/model/model_spec.h"
+
+namespace flexdyn::io {
+
+/// The parts of a ModelSpec that have fields: the singletons and the named lists.
+enum class SpecSection {
+  kModel,        ///< top level (name)
+  kSimulation,   ///< simulation:
+  kEnvironment,  ///< environment:
+  kBody,         ///< bodies[i]
+  kHinge,        ///< hinges[i]
+  kSensor,       ///< sensors[i]
+  kWheel,        ///< wheels[i]
+  kLoad,         ///< loads[i]
+  kController,   ///< controllers[i]
+};
+
+/// One item of a spec: a section and, for the lists, the 0-based index (-1 for singletons).
+struct SpecItem {
+  SpecSection section = SpecSection::kModel;
+  int index = -1;
+  bool operator==(const SpecItem& o) const { return section == o.section && index == o.index; }
+  bool operator!=(const SpecItem& o) const { return !(*this == o); }
+};
+
+/// The model-file key of a list section ("bodies", "hinges", ...), or of a singleton.
+std::string SectionKey(SpecSection section);
+/// Number of items of a list section in `spec` (1 for singletons).
+int SectionSize(const ModelSpec& spec, SpecSection section);
+/// The item's name (bodies, hinges, ...), or the section key for singletons.
+std::string ItemName(const ModelSpec& spec, const SpecItem& item);
+/// The diagnostics' field path of an item: "bodies[hub]", "simulation".
+std::string ItemPath(const ModelSpec& spec, const SpecItem& item);
+
+/// Resolves a diagnostics field path ("bodies[hub].inertia", "hinges[2].q.body", "simulation.t_end")
+/// to the item and the rest of the path ("inertia", "q.body"; "" for the item itself). Returns
+/// false if the path names no item of `spec`.
+bool ResolveFieldPath(const ModelSpec& spec, const std::string& path, SpecItem* item,
+                      std::string* key);
+
+enum class FieldKind {
+  kQuantity,  ///< a double with a unit dimension (SI in the spec)
+  kNumber,    ///< a dimensionless double
+  kInteger,   ///< an integer stored as double
+  kBool,
+  kText,      ///< free text (names)
+  kChoice,    ///< one of `choices` (or of the names `choices_from` lists)
+  kVector3,   ///< three doubles with a unit dimension
+};
+
+using FieldValue = std::variant<double, bool, std::string, Eigen::Vector3d>;
+
+struct FieldDescriptor {
+  std::string key;    ///< path below the item as in the file: "mass", "q.position", "coordinates.x.rate"
+  std::string label;  ///< short label for forms
+  std::string group;  ///< form group ("", "p point", "theta1", ...)
+  FieldKind kind = FieldKind::kQuantity;
+  Dimension dimension = kDimensionless;  ///< kQuantity, kVector3
+  std::optional<double> min, max;        ///< range (SI)
+  bool min_exclusive = false;            ///< min is a strict bound (> rather than >=)
+  std::vector<std::string> choices;      ///< kChoice: fixed choices
+  /// kChoice: names of the items of this section instead (plus "inertial" for hinge points).
+  std::optional<SpecSection> choices_from;
+  bool choices_include_inertial = false;
+  std::string help;   ///< one line, from docs/model-format.md
+  std::function<FieldValue(const ModelSpec&, int index)> get;
+  std::function<void(ModelSpec*, int index, const FieldValue&)> set;
+  /// Whether the field applies to the item (e.g. spring fields of a free coordinate); null = always.
+  std::function<bool(const ModelSpec&, int index)> applies;
+};
+
+/// The fields of a section, in form order.
+const std::vector<FieldDescriptor>& SectionFields(SpecSection section);
+/// The field of `section` with this key, or nullptr.
+const FieldDescriptor* FindField(SpecSection section, const std::string& key);
+/// The choices of a kChoice field for the current spec.
+std::vector<std::string> FieldChoices(const FieldDescriptor& field, const ModelSpec& spec);
+
+/// Parses text typed for a scalar field (kQuantity/kNumber/kInteger/kBool/kText/kChoice) the way
+/// the model-file reader parses the same key: units through ParseQuantity, then the range. On
+/// failure returns false with *error (and *hint) worded as the reader words it.
+bool ParseFieldText(const FieldDescriptor& field, const std::string& text, FieldValue* value,
+                    std::string* error, std::string* hint);
+/// Checks the range of a number (also each component of a vector is not range-checked).
+bool CheckFieldRange(const FieldDescriptor& field, double value_si, std::string* error);
+/// Display text of a value in SI with its unit ("350 kg m^2", "[0, 0, 1] m", "true").
+std::string FormatFieldValue(const FieldDescriptor& field, const FieldValue& value);
+
+/// Hinge "type" as the file's shorthand would give the coordinate modes: "fixed", "free",
+/// "spherical", "revolute 1..3", "prismatic x|y|z", "cylindrical 1..3", or "custom" (anything
+/// else, e.g. prescribed or commanded coordinates). Used for graph labels and the type field.
+std::string HingeTypeName(const HingeSpec& hinge);
+/// Sets the six coordinate modes as `type` (a HingeTypeName except "custom") does in the file.
+/// Returns false if the type is unknown or the sequence has no rotation about the axis.
+bool SetHingeType(HingeSpec* hinge, const std::string& type);
+/// Every HingeTypeName except "custom".
+std::vector<std::string> HingeTypeNames();
+
+}  // namespace flexdyn::io

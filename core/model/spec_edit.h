@@ -1,0 +1,59 @@
+#pragma once
+// Structural edits of a ModelSpec for the workbench: add, remove and rename items keeping every
+// reference by name consistent (hinge points name bodies, wheels/loads/surfaces/thermal name
+// sensors, ...), and the topology of the spec (tree and loop-closing hinges) before it compiles.
+// Plain functions on plain data: the GUI wraps each in an undo command.
+
+#include <string>
+#include <vector>
+
+#include "core/io/spec_fields.h"
+#include "core/model/model_spec.h"
+
+namespace flexdyn {
+
+/// `base` if no item of the section has that name, else base2, base3, ...
+std::string UniqueItemName(const ModelSpec& spec, io::SpecSection section, const std::string& base);
+
+/// Appends a rigid body (1 kg, inertia diag(0.1, 0.1, 0.1) kg m^2 about its reference point).
+/// Returns its index.
+int AddRigidBody(ModelSpec* spec, const std::string& name);
+
+/// Appends a hinge from p on `p_body` (a body or "inertial") to q on `q_body`: a free hinge
+/// when p is the inertial frame (a floating body), else revolute about axis 3. Returns its index.
+int AddHinge(ModelSpec* spec, const std::string& name, const std::string& p_body,
+             const std::string& q_body);
+
+/// Appends a sensor at the reference point of `body`. Returns its index.
+int AddSensor(ModelSpec* spec, const std::string& name, const std::string& body);
+
+/// Appends a momentum wheel spinning about the n axis of a new sensor at the reference point of
+/// `body` (spin inertia 0.1 kg m^2, transverse 0.05 kg m^2). Returns the wheel's index.
+int AddWheel(ModelSpec* spec, const std::string& name, const std::string& body);
+
+/// The items that refer to `item` and go with it when it is removed: a body's hinges and sensors,
+/// and (recursively) what refers to those sensors (wheels, loads, surfaces, thermal, relative_to).
+std::vector<io::SpecItem> DependentItems(const ModelSpec& spec, const io::SpecItem& item);
+
+/// Removes the item and its DependentItems. Returns the paths ("bodies[hub]") of what was removed.
+std::vector<std::string> RemoveItem(ModelSpec* spec, const io::SpecItem& item);
+
+/// Renames a body, hinge, sensor, wheel, load or controller and every reference to it. Returns
+/// false with *error if the name is not valid or taken (the spec is then unchanged).
+bool RenameItem(ModelSpec* spec, const io::SpecItem& item, const std::string& new_name,
+                std::string* error);
+
+/// The hinge graph of a spec as model::Compile will build it (core/model/model.cc, ITOPOL):
+/// a spanning tree grown from the inertial frame, lower-numbered hinges first; the others close
+/// loops. Hinges naming unknown bodies are neither.
+struct SpecTopology {
+  std::vector<char> hinge_in_tree;   ///< per hinge
+  std::vector<char> hinge_valid;     ///< both ends name the inertial frame or a body
+  std::vector<int> body_depth;       ///< tree depth (1 = child of the inertial frame), -1 unplaced
+};
+SpecTopology DescribeTopology(const ModelSpec& spec);
+
+/// Index of the body with this name, -1 for "inertial" or none.
+int FindBody(const ModelSpec& spec, const std::string& name);
+
+}  // namespace flexdyn

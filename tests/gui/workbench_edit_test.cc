@@ -1,0 +1,183 @@
+// The workbench's property editing through real widgets: typed values with units (converted as
+// the file reader converts them), invalid input flagged with the reader's own message, a held
+// spin-box arrow as one undo step, delete with undo, and a diagnostic click selecting the
+// offending field. References: the model file's values (samples/dual_spin_damper.yaml), the
+// io::ParseQuantity message for the same text, and the undo stack's counts.
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QStyleOptionSpinBox>
+#include <QUndoStack>
+
+#include "app/workbench/main_window.h"
+#include "core/io/model_file.h"
+#include "core/io/units.h"
+#include "tests/gui/workbench_test_util.h"
+#include "widgets/diagnostics_view.h"
+#include "widgets/model_tree.h"
+#include "widgets/property_form.h"
+#include "widgets/quantity_spin_box.h"
+#include "widgets/topology_scene.h"
+
+using flexdyn::io::SpecItem;
+using flexdyn::io::SpecSection;
+using flexdyn::widgets::QuantitySpinBox;
+using flexdyn::workbench::MainWindow;
+namespace t = flexdyn::workbench::test;
+
+class WorkbenchEditTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<MainWindow> OpenSample(const QString& name) {
+    auto window = std::make_unique<MainWindow>(QString(), 0);
+    window->resize(1400, 900);
+    window->show();
+    [&] { QVERIFY(QTest::qWaitForWindowExposed(window.get())); }();
+    // Focus and shortcuts need Qt's active window; without a window manager (Xvfb) nothing
+    // activates it, so set it.
+    QApplication::setActiveWindow(window.get());
+    window->document()->load(t::SamplePath(name), &diagnostics_);
+    window->showStartPage(false);
+    [&] { QVERIFY(t::WaitCompiled(window->document())); }();
+    return window;
+  }
+
+  // Clicks an item of the model tree (selects it everywhere).
+  void ClickTreeItem(MainWindow* w, const QString& text) {
+    QTreeWidget* tree = w->modelTree();
+    const QList<QTreeWidgetItem*> items = tree->findItems(text, Qt::MatchExactly | Qt::MatchRecursive);
+    QVERIFY(!items.isEmpty());
+    tree->scrollToItem(items.front());
+    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, tree->visualItemRect(items.front()).center());
+  }
+
+  QuantitySpinBox* Box(MainWindow* w, const std::string& key) {
+    return qobject_cast<QuantitySpinBox*>(w->propertyForm()->editorFor(key));
+  }
+
+  flexdyn::Diagnostics diagnostics_;
+
+ private slots:
+  void typedValueWithUnitIsConvertedAndUndone() {
+    auto w = OpenSample("dual_spin_damper.yaml");
+    ClickTreeItem(w.get(), "damper");
+    QCOMPARE(w->selectedItem(), (SpecItem{SpecSection::kBody, 1}));
+    QuantitySpinBox* mass = Box(w.get(), "mass");
+    QVERIFY(mass);
+    QCOMPARE(mass->value(), 2.0);
+    t::LineEditOf(mass)->selectAll();
+    QTest::keyClicks(t::LineEditOf(mass), "2500 g");
+    QTest::keyClick(t::LineEditOf(mass), Qt::Key_Return);
+    QCOMPARE(w->document()->spec().bodies[1].mass, 2.5);
+    QVERIFY(w->document()->isDirty());
+    QCOMPARE(w->document()->undoStack()->count(), 1);
+    w->document()->undoStack()->undo();
+    QCOMPARE(w->document()->spec().bodies[1].mass, 2.0);
+    QCOMPARE(mass->value(), 2.0);  // the editor follows the undo
+    QVERIFY(!w->document()->isDirty());
+    w->document()->undoStack()->redo();
+    QCOMPARE(w->document()->spec().bodies[1].mass, 2.5);
+    // The wheel's speed in rpm, as the file would take it.
+    ClickTreeItem(w.get(), "rotor");
+    QuantitySpinBox* speed = Box(w.get(), "initial_speed");
+    QVERIFY(speed);
+    t::LineEditOf(speed)->selectAll();
+    QTest::keyClicks(t::LineEditOf(speed), "60 rpm");
+    QTest::keyClick(t::LineEditOf(speed), Qt::Key_Return);
+    QCOMPARE(w->document()->spec().wheels[0].initial_speed, 2 * M_PI);
+  }
+
+  void invalidInputShowsTheReadersMessage() {
+    auto w = OpenSample("dual_spin_damper.yaml");
+    ClickTreeItem(w.get(), "platform");
+    QuantitySpinBox* mass = Box(w.get(), "mass");
+    QSignalSpy errors(w->propertyForm(), &flexdyn::widgets::PropertyForm::inputError);
+    t::LineEditOf(mass)->selectAll();
+    QTest::keyClicks(t::LineEditOf(mass), "3 N");
+    QVERIFY(!errors.isEmpty());
+    double v = 0;
+    std::string error, hint;
+    QVERIFY(!flexdyn::io::ParseQuantity("3 N", flexdyn::io::kMass, &v, &error, &hint));
+    QCOMPARE(errors.last().at(0).toString(), QString::fromStdString(error + " (" + hint + ")"));
+    QTest::keyClick(t::LineEditOf(mass), Qt::Key_Return);
+    QCOMPARE(w->document()->spec().bodies[0].mass, 400.0);  // not applied
+    QCOMPARE(w->document()->undoStack()->count(), 0);
+    // A value the reader would reject by range (mass > 0).
+    t::LineEditOf(mass)->selectAll();
+    QTest::keyClicks(t::LineEditOf(mass), "-1 kg");
+    QVERIFY(errors.last().at(0).toString().contains("must be > 0"));
+  }
+
+  void heldSpinBoxArrowIsOneUndoStep() {
+    auto w = OpenSample("dual_spin_damper.yaml");
+    ClickTreeItem(w.get(), "platform");
+    QuantitySpinBox* mass = Box(w.get(), "mass");
+    QStyleOptionSpinBox option;
+    option.initFrom(mass);
+    option.subControls = QStyle::SC_SpinBoxUp;
+    const QRect up = mass->style()->subControlRect(QStyle::CC_SpinBox, &option, QStyle::SC_SpinBoxUp, mass);
+    QTest::mousePress(mass, Qt::LeftButton, {}, up.center());
+    QTest::qWait(900);  // the arrow auto-repeats while held
+    QTest::mouseRelease(mass, Qt::LeftButton, {}, up.center());
+    const double after = w->document()->spec().bodies[0].mass;
+    QVERIFY2(after > 400.0 + 10.0, qPrintable(QString("mass %1: too few repeats").arg(after)));
+    QCOMPARE(w->document()->undoStack()->count(), 1);
+    w->document()->undoStack()->undo();
+    QCOMPARE(w->document()->spec().bodies[0].mass, 400.0);
+    // A second press is a second step.
+    QTest::mouseClick(mass, Qt::LeftButton, {}, up.center());
+    QCOMPARE(w->document()->undoStack()->count(), 1);  // the undone one was replaced
+    QTest::mouseClick(mass, Qt::LeftButton, {}, up.center());
+    QCOMPARE(w->document()->undoStack()->count(), 2);
+  }
+
+  void deleteBodyWithDependentsAndUndo() {
+    auto w = OpenSample("dual_spin_damper.yaml");
+    const std::string before = flexdyn::io::FormatModelText(w->document()->spec());
+    ClickTreeItem(w.get(), "platform");
+    t::AnswerNextMessageBox(QMessageBox::Yes);
+    w->modelTree()->setFocus();
+    QTest::keyClick(w->modelTree(), Qt::Key_Delete);
+    const flexdyn::ModelSpec& spec = w->document()->spec();
+    QCOMPARE(spec.bodies.size(), size_t(1));  // the damper stays
+    QCOMPARE(spec.hinges.size(), size_t(0));  // both hinges named the platform
+    QCOMPARE(spec.sensors.size(), size_t(0));
+    QCOMPARE(spec.wheels.size(), size_t(0));  // the rotor sat at the platform's sensor
+    QCOMPARE(w->topologyScene()->graph().nodes.size(), 2);
+    QVERIFY(t::WaitCompiled(w->document()));
+    QVERIFY(w->document()->hasErrors());  // the damper floats unconnected
+    w->document()->undoStack()->undo();
+    QCOMPARE(flexdyn::io::FormatModelText(w->document()->spec()), before);
+    QVERIFY(t::WaitCompiled(w->document()));
+    QVERIFY(!w->document()->hasErrors());
+  }
+
+  void diagnosticClickSelectsTheField() {
+    auto w = OpenSample("dual_spin_damper.yaml");
+    ClickTreeItem(w.get(), "damper");
+    // An unrealizable inertia (triangle inequality broken) typed into the form.
+    QuantitySpinBox* jzz = Box(w.get(), "inertia.zz");
+    QVERIFY(jzz);
+    t::LineEditOf(jzz)->selectAll();
+    QTest::keyClicks(t::LineEditOf(jzz), "0.5");
+    QTest::keyClick(t::LineEditOf(jzz), Qt::Key_Return);
+    QVERIFY(t::WaitCompiled(w->document()));
+    QVERIFY(w->document()->hasErrors());
+    ClickTreeItem(w.get(), "platform");  // look elsewhere first
+    flexdyn::widgets::DiagnosticsView* view = w->diagnosticsView();
+    QTreeWidgetItem* error = nullptr;
+    for (int i = 0; i < view->topLevelItemCount(); ++i)
+      if (view->topLevelItem(i)->text(1).startsWith("bodies[damper]")) error = view->topLevelItem(i);
+    QVERIFY2(error, "no diagnostic names bodies[damper]");
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, view->visualItemRect(error).center());
+    QCOMPARE(w->selectedItem(), (SpecItem{SpecSection::kBody, 1}));
+    QCOMPARE(w->modelTree()->selectedItems().front()->text(0), QString("damper"));
+    QWidget* focused = QApplication::focusWidget();
+    QVERIFY(focused);
+    QVERIFY(w->propertyForm()->editorFor("inertia.xx")->isAncestorOf(focused) ||
+            w->propertyForm()->editorFor("inertia.xx") == focused);
+  }
+};
+
+FLEXDYN_WORKBENCH_TEST_MAIN(WorkbenchEditTest)
+#include "workbench_edit_test.moc"

@@ -1,0 +1,110 @@
+#include "widgets/model_tree.h"
+
+#include <QHeaderView>
+#include <QSignalBlocker>
+
+namespace flexdyn::widgets {
+namespace {
+
+constexpr int kSectionRole = Qt::UserRole;
+constexpr int kIndexRole = Qt::UserRole + 1;
+
+struct Group {
+  io::SpecSection section;
+  const char* label;
+};
+const Group kGroups[] = {
+    {io::SpecSection::kBody, "Bodies"},         {io::SpecSection::kHinge, "Hinges"},
+    {io::SpecSection::kSensor, "Sensors"},      {io::SpecSection::kWheel, "Wheels"},
+    {io::SpecSection::kLoad, "Loads"},          {io::SpecSection::kController, "Controllers"},
+};
+
+}  // namespace
+
+ModelTree::ModelTree(QWidget* parent) : QTreeWidget(parent) {
+  setHeaderLabels({"Item", "Details"});
+  header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  connect(this, &QTreeWidget::itemSelectionChanged, this, [this] {
+    if (updating_) return;
+    const QList<QTreeWidgetItem*> items = selectedItems();
+    if (items.size() != 1 || !items.front()->data(0, kSectionRole).isValid()) return;
+    emit itemSelected({static_cast<io::SpecSection>(items.front()->data(0, kSectionRole).toInt()),
+                       items.front()->data(0, kIndexRole).toInt()});
+  });
+}
+
+void ModelTree::setSpec(const ModelSpec& spec) {
+  updating_ = true;
+  QSet<QString> collapsed;
+  for (int i = 0; i < topLevelItemCount(); ++i)
+    if (!topLevelItem(i)->isExpanded()) collapsed.insert(topLevelItem(i)->text(0));
+  io::SpecItem selected{io::SpecSection::kModel, -2};
+  if (!selectedItems().isEmpty() && selectedItems().front()->data(0, kSectionRole).isValid())
+    selected = {static_cast<io::SpecSection>(selectedItems().front()->data(0, kSectionRole).toInt()),
+                selectedItems().front()->data(0, kIndexRole).toInt()};
+  clear();
+  auto add_item = [](QTreeWidgetItem* parent, const QString& text, const QString& details,
+                     io::SpecSection section, int index) {
+    auto* item = new QTreeWidgetItem(parent, {text, details});
+    item->setData(0, kSectionRole, static_cast<int>(section));
+    item->setData(0, kIndexRole, index);
+    return item;
+  };
+  auto* model = new QTreeWidgetItem(this, {QString::fromStdString(spec.name.empty() ? "model" : spec.name), "model"});
+  model->setData(0, kSectionRole, static_cast<int>(io::SpecSection::kModel));
+  model->setData(0, kIndexRole, -1);
+  add_item(model, "Simulation", "", io::SpecSection::kSimulation, -1);
+  add_item(model, "Environment", "", io::SpecSection::kEnvironment, -1);
+  model->setExpanded(true);
+  for (const Group& g : kGroups) {
+    const int n = io::SectionSize(spec, g.section);
+    auto* group = new QTreeWidgetItem(this, {QString(g.label), QString::number(n)});
+    for (int i = 0; i < n; ++i) {
+      QString details;
+      if (g.section == io::SpecSection::kBody)
+        details = spec.bodies[i].flexible ? QString("flexible, %1 modes").arg(spec.bodies[i].flexible->num_modes)
+                                          : QString("rigid, %1 kg").arg(spec.bodies[i].mass);
+      if (g.section == io::SpecSection::kHinge)
+        details = QString::fromStdString(spec.hinges[i].p.body + " -> " + spec.hinges[i].q.body + ", " +
+                                         io::HingeTypeName(spec.hinges[i]));
+      if (g.section == io::SpecSection::kSensor)
+        details = QString::fromStdString("on " + spec.sensors[i].point.body);
+      if (g.section == io::SpecSection::kWheel)
+        details = QString::fromStdString("at " + spec.wheels[i].sensor);
+      add_item(group, QString::fromStdString(io::ItemName(spec, {g.section, i})), details, g.section, i);
+    }
+    group->setExpanded(!collapsed.contains(group->text(0)));
+  }
+  if (QTreeWidgetItem* item = find(selected)) item->setSelected(true);
+  updating_ = false;
+}
+
+QTreeWidgetItem* ModelTree::find(const io::SpecItem& target) const {
+  QTreeWidgetItemIterator it(const_cast<ModelTree*>(this));
+  for (; *it; ++it) {
+    QTreeWidgetItem* item = *it;
+    if (item->data(0, kSectionRole).isValid() &&
+        item->data(0, kSectionRole).toInt() == static_cast<int>(target.section) &&
+        item->data(0, kIndexRole).toInt() == target.index)
+      return item;
+  }
+  return nullptr;
+}
+
+void ModelTree::selectItem(const io::SpecItem& target) {
+  updating_ = true;
+  clearSelection();
+  if (QTreeWidgetItem* item = find(target)) {
+    item->setSelected(true);
+    scrollToItem(item);
+  }
+  updating_ = false;
+}
+
+void ModelTree::clearItemSelection() {
+  updating_ = true;
+  clearSelection();
+  updating_ = false;
+}
+
+}  // namespace flexdyn::widgets

@@ -1,0 +1,58 @@
+#pragma once
+// The property editor: a form generated from the field descriptions of one spec section
+// (io::SectionFields), the way ParaView builds panels from proxy descriptions. It shows the
+// item's values and reports edits through fieldEdited(); it never changes the spec itself.
+#include <QWidget>
+
+#include "core/io/spec_fields.h"
+
+class QFormLayout;
+class QLabel;
+class QVBoxLayout;
+
+namespace flexdyn::widgets {
+
+class PropertyForm : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PropertyForm(QWidget* parent = nullptr);
+
+  /// Shows `item` of `spec` (rebuilds the form if the item or its set of fields changed, else
+  /// refreshes the values in place without emitting anything). section kModel with index -1
+  /// and no `spec` fields shows nothing.
+  void showItem(const ModelSpec& spec, const io::SpecItem& item);
+  void clearItem();
+  /// Messages about the item (the compiler's diagnostics), shown above the fields.
+  void setMessages(const QStringList& messages);
+  io::SpecItem item() const { return item_; }
+  bool hasItem() const { return has_item_; }
+  /// The editor widget of a field (for tests): QuantitySpinBox, QLineEdit, QComboBox, QCheckBox,
+  /// or for kVector3 a QWidget holding three QuantitySpinBox.
+  QWidget* editorFor(const std::string& key) const;
+  /// Selects and focuses the editor of a field (a diagnostic was clicked).
+  void focusField(const std::string& key);
+
+ signals:
+  /// The user set a field. `session` > 0: part of a continuing drag (merge).
+  void fieldEdited(const io::SpecItem& item, const io::FieldDescriptor* field,
+                   const io::FieldValue& value, int session);
+  void inputError(const QString& message);
+
+ private:
+  void rebuild(const ModelSpec& spec);
+  void refresh(const ModelSpec& spec);
+  QWidget* makeEditor(const io::FieldDescriptor& field, const ModelSpec& spec);
+  std::vector<const io::FieldDescriptor*> applicableFields(const ModelSpec& spec) const;
+
+  io::SpecItem item_;
+  bool has_item_ = false;
+  bool refreshing_ = false;
+  std::vector<const io::FieldDescriptor*> fields_;
+  std::vector<QWidget*> editors_;
+  QLabel* title_ = nullptr;
+  QLabel* messages_ = nullptr;
+  QWidget* body_ = nullptr;
+  QVBoxLayout* layout_ = nullptr;
+};
+
+}  // namespace flexdyn::widgets
