@@ -17,6 +17,7 @@ const Group kGroups[] = {
     {io::SpecSection::kBody, "Bodies"},         {io::SpecSection::kHinge, "Hinges"},
     {io::SpecSection::kSensor, "Sensors"},      {io::SpecSection::kWheel, "Wheels"},
     {io::SpecSection::kLoad, "Loads"},          {io::SpecSection::kController, "Controllers"},
+    {io::SpecSection::kGeometry, "Geometry"},
 };
 
 }  // namespace
@@ -71,7 +72,13 @@ void ModelTree::setSpec(const ModelSpec& spec) {
         details = QString::fromStdString("on " + spec.sensors[i].point.body);
       if (g.section == io::SpecSection::kWheel)
         details = QString::fromStdString("at " + spec.wheels[i].sensor);
-      add_item(group, QString::fromStdString(io::ItemName(spec, {g.section, i})), details, g.section, i);
+      QString text = QString::fromStdString(io::ItemName(spec, {g.section, i}));
+      if (g.section == io::SpecSection::kGeometry) {
+        const auto [body, shape] = io::GeometryShapeOf(spec, i);
+        text = QString::fromStdString(spec.bodies[body].name + " #" + std::to_string(shape + 1));
+        details = QString::fromStdString(std::get<std::string>(io::FindField(g.section, "type")->get(spec, i)));
+      }
+      add_item(group, text, details, g.section, i);
     }
     group->setExpanded(!collapsed.contains(group->text(0)));
   }

@@ -151,6 +151,7 @@ QWidget* PropertyForm::makeEditor(const io::FieldDescriptor& field, const ModelS
     }
   }
   editor->setToolTip(QString::fromStdString(field.help));
+  if (!field.set) editor->setEnabled(false);  // read-only (e.g. the mode count of FE data)
   editor->setObjectName(editor->objectName().isEmpty() ? QString::fromStdString(field.key)
                                                        : editor->objectName());
   return editor;

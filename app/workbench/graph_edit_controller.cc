@@ -99,6 +99,17 @@ void GraphEditController::addWheel(const QString& body) {
   emit itemCreated({SpecSection::kWheel, index});
 }
 
+void GraphEditController::addShape(const QString& body) {
+  const int b = FindBody(document_->spec(), body.toStdString());
+  if (b < 0) return;
+  int index = -1;
+  PushSpecEdit(document_, QString("add shape to %1").arg(body), [&](ModelSpec* spec) {
+    index = AddGeometryShape(spec, b);
+    return true;
+  });
+  emit itemCreated({SpecSection::kGeometry, index});
+}
+
 void GraphEditController::deleteItem(const SpecItem& item, bool confirm) {
   const ModelSpec& spec = document_->spec();
   if (item.index < 0 || item.index >= io::SectionSize(spec, item.section)) return;

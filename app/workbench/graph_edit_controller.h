@@ -18,6 +18,8 @@ class GraphEditController : public QObject {
   void addHinge(const QString& p_body, const QString& q_body);
   void addSensor(const QString& body);
   void addWheel(const QString& body);
+  /// A 3-D view shape (box; the FE mesh on FE bodies) on the body.
+  void addShape(const QString& body);
   /// Asks for confirmation listing the dependents unless `confirm` is false.
   void deleteItem(const io::SpecItem& item, bool confirm);
   void rename(const io::SpecItem& item, const QString& new_name);

@@ -155,6 +155,9 @@ void MainWindow::createActions() {
     if (!selected_body().isEmpty()) graph_edits_->addWheel(selected_body());
   });
   add_wheel->setShortcut(QKeySequence("Ctrl+W"));
+  QAction* add_shape = edit->addAction("Add 3-D &shape to the selected body", this, [this, selected_body] {
+    if (!selected_body().isEmpty()) graph_edits_->addShape(selected_body());
+  });
   QAction* remove = edit->addAction("&Delete selected", this, [this] {
     if (has_selection_ && selected_.index >= 0) graph_edits_->deleteItem(selected_, true);
   });
@@ -177,6 +180,7 @@ void MainWindow::createActions() {
   bar->addAction(add_body);
   bar->addAction(add_sensor);
   bar->addAction(add_wheel);
+  bar->addAction(add_shape);
   bar->addAction(tidy);
 }
 

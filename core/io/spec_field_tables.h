@@ -13,6 +13,10 @@ std::vector<FieldDescriptor> MakeBodyFields();
 std::vector<FieldDescriptor> MakeHingeFields();
 std::vector<FieldDescriptor> MakeSensorFields();
 std::vector<FieldDescriptor> MakeWheelFields();
+/// core/io/spec_field_tables_body.cc: shapes of bodies[b].geometry, and the flexible-body
+/// fields MakeBodyFields appends.
+std::vector<FieldDescriptor> MakeGeometryFields();
+void AppendFlexibleBodyFields(std::vector<FieldDescriptor>* fields);
 /// Sections edited by name only so far (loads, controllers).
 std::vector<FieldDescriptor> MakeNameOnlyFields(SpecSection section);
 

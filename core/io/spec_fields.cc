@@ -7,6 +7,22 @@
 
 namespace flexdyn::io {
 
+std::pair<int, int> GeometryShapeOf(const ModelSpec& spec, int flat_index) {
+  int k = flat_index;
+  for (size_t b = 0; b < spec.bodies.size() && k >= 0; ++b) {
+    const int n = static_cast<int>(spec.bodies[b].geometry.size());
+    if (k < n) return {static_cast<int>(b), k};
+    k -= n;
+  }
+  return {-1, -1};
+}
+
+int GeometryIndex(const ModelSpec& spec, int body, int shape) {
+  int k = 0;
+  for (int b = 0; b < body; ++b) k += static_cast<int>(spec.bodies[b].geometry.size());
+  return k + shape;
+}
+
 std::string SectionKey(SpecSection section) {
   switch (section) {
     case SpecSection::kModel: return "model";
@@ -18,6 +34,7 @@ std::string SectionKey(SpecSection section) {
     case SpecSection::kWheel: return "wheels";
     case SpecSection::kLoad: return "loads";
     case SpecSection::kController: return "controllers";
+    case SpecSection::kGeometry: return "geometry";
   }
   return "";
 }
@@ -30,6 +47,11 @@ int SectionSize(const ModelSpec& spec, SpecSection section) {
     case SpecSection::kWheel: return static_cast<int>(spec.wheels.size());
     case SpecSection::kLoad: return static_cast<int>(spec.loads.size());
     case SpecSection::kController: return static_cast<int>(spec.controllers.size());
+    case SpecSection::kGeometry: {
+      int n = 0;
+      for (const BodySpec& b : spec.bodies) n += static_cast<int>(b.geometry.size());
+      return n;
+    }
     default: return 1;
   }
 }
@@ -50,6 +72,11 @@ std::string ItemName(const ModelSpec& spec, const SpecItem& item) {
 
 std::string ItemPath(const ModelSpec& spec, const SpecItem& item) {
   if (item.index < 0) return SectionKey(item.section);
+  if (item.section == SpecSection::kGeometry) {
+    const auto [body, shape] = GeometryShapeOf(spec, item.index);
+    if (body < 0) return "geometry";
+    return ItemPath(spec, {SpecSection::kBody, body}) + ".geometry[" + std::to_string(shape) + "]";
+  }
   const std::string name = ItemName(spec, item);
   return SectionKey(item.section) + "[" + (name.empty() ? std::to_string(item.index) : name) + "]";
 }
@@ -82,6 +109,18 @@ bool ResolveFieldPath(const ModelSpec& spec, const std::string& path, SpecItem* 
     }
     *item = {section, index};
     *key = !rest.empty() && rest[0] == '.' ? rest.substr(1) : rest;
+    // "bodies[hub].geometry[1].radius" names a shape.
+    const std::string geometry = "geometry[";
+    if (section == SpecSection::kBody && key->compare(0, geometry.size(), geometry) == 0) {
+      const size_t close = key->find(']');
+      const std::string number = key->substr(geometry.size(), close - geometry.size());
+      if (close != std::string::npos && !number.empty() &&
+          number.find_first_not_of("0123456789") == std::string::npos &&
+          std::stoi(number) < static_cast<int>(spec.bodies[index].geometry.size())) {
+        *item = {SpecSection::kGeometry, GeometryIndex(spec, index, std::stoi(number))};
+        *key = key->size() > close + 1 ? key->substr(close + 2) : "";
+      }
+    }
     return true;
   }
   return false;
@@ -98,6 +137,7 @@ const std::vector<FieldDescriptor>& SectionFields(SpecSection section) {
   static const std::vector<FieldDescriptor> kLoad = MakeNameOnlyFields(SpecSection::kLoad);
   static const std::vector<FieldDescriptor> kController =
       MakeNameOnlyFields(SpecSection::kController);
+  static const std::vector<FieldDescriptor> kGeometry = MakeGeometryFields();
   switch (section) {
     case SpecSection::kModel: return kModel;
     case SpecSection::kSimulation: return kSimulation;
@@ -108,6 +148,7 @@ const std::vector<FieldDescriptor>& SectionFields(SpecSection section) {
     case SpecSection::kWheel: return kWheel;
     case SpecSection::kLoad: return kLoad;
     case SpecSection::kController: return kController;
+    case SpecSection::kGeometry: return kGeometry;
   }
   return kModel;
 }

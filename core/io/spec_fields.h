@@ -29,6 +29,7 @@ enum class SpecSection {
   kWheel,        ///< wheels[i]
   kLoad,         ///< loads[i]
   kController,   ///< controllers[i]
+  kGeometry,     ///< one shape of bodies[b].geometry, numbered over all bodies in order
 };
 
 /// One item of a spec: a section and, for the lists, the 0-based index (-1 for singletons).
@@ -38,6 +39,11 @@ struct SpecItem {
   bool operator==(const SpecItem& o) const { return section == o.section && index == o.index; }
   bool operator!=(const SpecItem& o) const { return !(*this == o); }
 };
+
+/// A kGeometry item's body and shape index (-1, -1 if out of range).
+std::pair<int, int> GeometryShapeOf(const ModelSpec& spec, int flat_index);
+/// The kGeometry index of shape `shape` of body `body`.
+int GeometryIndex(const ModelSpec& spec, int body, int shape);
 
 /// The model-file key of a list section ("bodies", "hinges", ...), or of a singleton.
 std::string SectionKey(SpecSection section);

@@ -100,6 +100,16 @@ int AddWheel(ModelSpec* spec, const std::string& name, const std::string& body) 
   return static_cast<int>(spec->wheels.size()) - 1;
 }
 
+int AddGeometryShape(ModelSpec* spec, int body) {
+  BodySpec& b = spec->bodies.at(body);
+  GeometrySpec shape;
+  const bool fe = b.flexible && b.flexible->source == FlexibleSpec::Source::kFiniteElement;
+  shape.type = fe ? GeometrySpec::Type::kFeMesh : GeometrySpec::Type::kBox;
+  shape.size = Eigen::Vector3d::Constant(0.2);
+  b.geometry.push_back(shape);
+  return io::GeometryIndex(*spec, body, static_cast<int>(b.geometry.size()) - 1);
+}
+
 std::vector<SpecItem> DependentItems(const ModelSpec& spec, const SpecItem& item) {
   std::vector<SpecItem> out;
   std::set<std::string> sensors;  // removed sensors, whose users go too
@@ -128,6 +138,13 @@ std::vector<SpecItem> DependentItems(const ModelSpec& spec, const SpecItem& item
 }
 
 std::vector<std::string> RemoveItem(ModelSpec* spec, const SpecItem& item) {
+  if (item.section == SpecSection::kGeometry) {
+    const auto [body, shape] = io::GeometryShapeOf(*spec, item.index);
+    if (body < 0) return {};
+    const std::string path = io::ItemPath(*spec, item);
+    spec->bodies[body].geometry.erase(spec->bodies[body].geometry.begin() + shape);
+    return {path};
+  }
   std::vector<SpecItem> all = DependentItems(*spec, item);
   all.insert(all.begin(), item);
   std::vector<std::string> removed;

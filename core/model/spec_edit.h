@@ -31,6 +31,10 @@ int AddSensor(ModelSpec* spec, const std::string& name, const std::string& body)
 /// `body` (spin inertia 0.1 kg m^2, transverse 0.05 kg m^2). Returns the wheel's index.
 int AddWheel(ModelSpec* spec, const std::string& name, const std::string& body);
 
+/// Appends a shape to the 3-D view geometry of body `body` (index): a 0.2 m box, or the FE
+/// mesh for finite-element bodies. Returns its kGeometry index.
+int AddGeometryShape(ModelSpec* spec, int body);
+
 /// The items that refer to `item` and go with it when it is removed: a body's hinges and sensors,
 /// and (recursively) what refers to those sensors (wheels, loads, surfaces, thermal, relative_to).
 std::vector<io::SpecItem> DependentItems(const ModelSpec& spec, const io::SpecItem& item);
