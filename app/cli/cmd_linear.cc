@@ -1,6 +1,6 @@
 // flexdyn-cli linear analysis commands (docs/linear-analysis.md): linearize, eig, tf, freqresp,
-// margins, rlocus, lsim. The handlers only parse options, call core/linear and core/io, and
-// format the results.
+// margins, rlocus, lsim. The handlers only parse options, read files through core/io (a MODEL
+// and its --state file included), call core/linear on the in-memory model and format the results.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -16,12 +16,13 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "core/io/model_file.h"
+#include "core/io/state_file.h"
 #include "core/io/state_space_file.h"
 #include "core/linear/balance.h"
 #include "core/linear/eigen_analysis.h"
 #include "core/linear/frequency_response.h"
 #include "core/linear/linearize.h"
-#include "core/io/model_file.h"
 #include "core/linear/margins.h"
 #include "core/linear/mode_deformation.h"
 #include "core/linear/model_linearization.h"
@@ -86,19 +87,25 @@ void AddChannelOptions(CLI::App* cmd, Common* c) {
                   "--type VII on a MODEL: control outputs (B) that keep feeding back (repeatable)");
 }
 
-lin::OperatingPointRequest MakeRequest(const Common& c) {
-  lin::OperatingPointRequest req;
-  req.model_path = c.model;
+// The MODEL form: reads and compiles the model file and, for --state, the state file (the core
+// takes both in memory). Returns false with the reasons in *diagnostics.
+bool MakeRequest(const Common& c, lin::OperatingPointRequest* req, Diagnostics* diagnostics) {
+  const ModelSpec spec = io::ReadModelFile(c.model, diagnostics);
+  if (diagnostics->has_errors()) return false;
+  req->model = Compile(spec, CompileOptions{}, diagnostics);
+  if (!req->model || diagnostics->has_errors()) return false;
+  req->source_name = c.model;
   if (c.at_time_s >= 0.0) {
-    req.kind = lin::OperatingPointRequest::Kind::kAtTime;
-    req.at_time_s = c.at_time_s;
+    req->kind = lin::OperatingPointRequest::Kind::kAtTime;
+    req->at_time_s = c.at_time_s;
   } else if (!c.state_file.empty()) {
-    req.kind = lin::OperatingPointRequest::Kind::kStateFile;
-    req.state_file = c.state_file;
+    req->kind = lin::OperatingPointRequest::Kind::kGivenState;
+    return io::ReadStateFile(c.state_file, req->model->num_states(), SourceLoc{c.model}, "--state",
+                             &req->state, diagnostics);
   } else if (c.equilibrium) {
-    req.kind = lin::OperatingPointRequest::Kind::kEquilibrium;
+    req->kind = lin::OperatingPointRequest::Kind::kEquilibrium;
   }
-  return req;
+  return true;
 }
 
 lin::LinearizationOptions MakeLinearizationOptions(const Common& c) {
@@ -118,7 +125,10 @@ void WarnIfNotConverged(const Common& c, const lin::LinearizationReport& report)
   std::cerr << (c.method == "report" ? " (try the default --method richardson)" : "") << "\n";
 }
 
-lin::StateSpace LoadSystem(const Common& c, std::string* source_note) {
+// The state space of the command's one model source. *model (optional) gets the compiled MODEL
+// (null for the other sources).
+lin::StateSpace LoadSystem(const Common& c, std::string* source_note,
+                           std::shared_ptr<const Model>* model = nullptr) {
   int sources = (!c.ss_prefix.empty()) + (!c.mat_file.empty()) + (!c.json_file.empty()) + (!c.model.empty());
   if (sources != 1) {
     throw CommandError("give exactly one model: MODEL, --ss PREFIX, --mat FILE or --json FILE");
@@ -134,8 +144,11 @@ lin::StateSpace LoadSystem(const Common& c, std::string* source_note) {
   if (!c.model.empty()) {
     const lin::LinearizationOptions options = MakeLinearizationOptions(c);
     lin::LinearizationReport report;
-    ok = lin::LinearizeModel(MakeRequest(c), &options, &sys, &report, &diagnostics);
+    lin::OperatingPointRequest request;
+    ok = MakeRequest(c, &request, &diagnostics) &&
+         lin::LinearizeModel(request, &options, &sys, &report, &diagnostics);
     if (ok) WarnIfNotConverged(c, report);
+    if (ok && model != nullptr) *model = request.model;
     if (ok && source_note != nullptr) {
       *source_note = std::string("{\"method\": ") + JsonString(c.method) +
                      ", \"converged\": " + (report.converged ? "true" : "false") +
@@ -168,7 +181,9 @@ lin::StateSpace SelectModelTyped(const Common& c, std::vector<std::string>* warn
   const lin::LinearizationOptions options = MakeLinearizationOptions(c);
   lin::LinearizationReport report;
   lin::PlantControllerLoop loop;
-  if (!lin::LinearizeModelPlantController(MakeRequest(c), &options, &loop, &report, &diagnostics) ||
+  lin::OperatingPointRequest request;
+  if (!MakeRequest(c, &request, &diagnostics) ||
+      !lin::LinearizeModelPlantController(request, &options, &loop, &report, &diagnostics) ||
       diagnostics.has_errors()) {
     throw CommandError("cannot read the model:\n" + diagnostics.FormatAll());
   }
@@ -335,13 +350,11 @@ void RegisterLinearize(CLI::App& app, int* exit_code) {
 // Mode shapes of a MODEL's flexible bodies (core/linear/mode_deformation.h), long CSV:
 // mode,body,node,x_m,y_m,z_m,component,re,im with component x, y, z (m), rx, ry, rz (rad) at each
 // FE node, and xi1.. (node and position empty) for the modal amplitudes of every flexible body.
-void WriteModeDeformations(const Common& c, const lin::StateSpace& sys,
-                           const std::vector<lin::Mode>& modes, const std::string& path) {
-  if (c.model.empty()) throw CommandError("--deformations needs a MODEL (it maps xi onto bodies)");
-  Diagnostics diagnostics;
-  const std::shared_ptr<const Model> model =
-      Compile(io::ReadModelFile(c.model, &diagnostics), CompileOptions{}, &diagnostics);
-  if (!model) throw CommandError("cannot read the model:\n" + diagnostics.FormatAll());
+// `model` is the compiled MODEL that `sys` linearizes (null for the other sources).
+void WriteModeDeformations(const Common& c, const std::shared_ptr<const Model>& model,
+                           const lin::StateSpace& sys, const std::vector<lin::Mode>& modes,
+                           const std::string& path) {
+  if (c.model.empty() || !model) throw CommandError("--deformations needs a MODEL (it maps xi onto bodies)");
   std::ofstream f(path);
   if (!f) throw CommandError("cannot write '" + path + "'");
   static const char* kComponents[6] = {"x", "y", "z", "rx", "ry", "rz"};
@@ -377,10 +390,11 @@ void RegisterEig(CLI::App& app, int* exit_code) {
                   "z_m,component,re,im; FE nodes and modal amplitudes)");
   cmd->callback([c, vectors_file, deformations_file, exit_code]() {
     Run("eig", exit_code, [&]() {
-      const lin::StateSpace sys = LoadSystem(*c, nullptr);
+      std::shared_ptr<const Model> model;
+      const lin::StateSpace sys = LoadSystem(*c, nullptr, &model);
       const bool with_vectors = !vectors_file->empty() || !deformations_file->empty();
       const std::vector<lin::Mode> modes = lin::CalcModes(sys, with_vectors);
-      if (!deformations_file->empty()) WriteModeDeformations(*c, sys, modes, *deformations_file);
+      if (!deformations_file->empty()) WriteModeDeformations(*c, model, sys, modes, *deformations_file);
       std::string text = "re,im,wn_rad_s,freq_Hz,zeta\n";
       for (const lin::Mode& m : modes) {
         text += Num(m.eigenvalue.real()) + "," + Num(m.eigenvalue.imag()) + "," + Num(m.wn_rad_s) + "," +

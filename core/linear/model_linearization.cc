@@ -27,8 +27,6 @@
 #include "core/dynamics/sensor_outputs.h"
 #include "core/dynamics/state_derivative.h"
 #include "core/integration/simulator.h"
-#include "core/io/matrix_file.h"
-#include "core/io/model_file.h"
 #include "core/model/model.h"
 
 namespace flexdyn::linear {
@@ -377,11 +375,9 @@ struct OperatingPoint {
 
 bool FindOperatingPoint(const OperatingPointRequest& request, OperatingPoint* op,
                         Diagnostics* diagnostics) {
-  const ModelSpec spec = io::ReadModelFile(request.model_path, diagnostics);
-  if (diagnostics->has_errors()) return false;
-  const std::shared_ptr<const Model> model = Compile(spec, CompileOptions{}, diagnostics);
-  if (!model || diagnostics->has_errors()) return false;
-  const SourceLoc where{request.model_path};
+  if (!request.model) throw std::invalid_argument("linearization: the operating-point request has no model");
+  const std::shared_ptr<const Model>& model = request.model;
+  const SourceLoc where{request.source_name};
   Eigen::VectorXd y0 = model->initial_state();
   double t = 0.0;
   try {
@@ -410,19 +406,16 @@ bool FindOperatingPoint(const OperatingPointRequest& request, OperatingPoint* op
         t = row(0);
         break;
       }
-      case OperatingPointRequest::Kind::kStateFile: {
-        const Eigen::MatrixXd x =
-            io::ReadMatrixFile(request.state_file, diagnostics, where, "--state");
-        if (diagnostics->has_errors()) return false;
-        if (x.size() != model->num_states() || (x.rows() != 1 && x.cols() != 1)) {
-          diagnostics->Error(SourceLoc{request.state_file}, "--state",
-                             "needs one row or column of " + std::to_string(model->num_states()) +
+      case OperatingPointRequest::Kind::kGivenState: {
+        if (request.state.size() != model->num_states()) {
+          diagnostics->Error(where, "state",
+                             "needs " + std::to_string(model->num_states()) +
                                  " values (the model's states, in the order of the `flexdyn-cli "
-                                 "simulate` columns after t), got " + std::to_string(x.rows()) +
-                                 " x " + std::to_string(x.cols()));
+                                 "simulate` columns after t), got " +
+                                 std::to_string(request.state.size()));
           return false;
         }
-        y0 = Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
+        y0 = request.state;
         break;
       }
       case OperatingPointRequest::Kind::kEquilibrium: {
@@ -513,7 +506,7 @@ bool LinearizeModelPlantController(const OperatingPointRequest& request,
   const double t = op.t;
   const control::ControlSystem* control = model->control();
   if (control == nullptr) {
-    diagnostics->Error(SourceLoc{request.model_path}, "controllers",
+    diagnostics->Error(SourceLoc{request.source_name}, "controllers",
                        "the model has no controllers: the plant/controller partition of the typed "
                        "transfer functions comes from the controllers' roles",
                        "add a 'controllers:' section, or give a state space with --partition FILE");
@@ -612,7 +605,7 @@ bool LinearizeModelPlantController(const OperatingPointRequest& request,
     loop->controller = Linearize(f_ctrl, t, xk0, sk0, names(map->names(), z_ctrl), signal_names,
                                  command_names, o, &rep_k);
   } catch (const std::runtime_error& e) {
-    diagnostics->Error(SourceLoc{request.model_path}, "linearization", e.what());
+    diagnostics->Error(SourceLoc{request.source_name}, "linearization", e.what());
     return false;
   }
   loop->num_sensors = ns;

@@ -1,7 +1,7 @@
 #pragma once
 // FlexDyn models as linear-analysis plants: how `flexdyn-cli linearize/eig/tf/... MODEL
-// [--at-time T | --state FILE | --equilibrium]` turns a model file into a state space
-// (docs/linear-analysis.md "FlexDyn models as plants").
+// [--at-time T | --state FILE | --equilibrium]` turns a compiled model into a state space
+// (docs/linear-analysis.md "FlexDyn models as plants"). No file is read here.
 //
 //  * States z: the model state (model.num_states(), auxiliary states included, names as in
 //    `flexdyn-cli simulate`) except that each quaternion hinge's q_w..q_z is replaced by
@@ -12,6 +12,7 @@
 //  * Inputs u: generalized forces along all speeds (core/dynamics/generalized_inputs.h), N or N m.
 //  * Outputs: z itself, then the sensor signals of core/dynamics/sensor_outputs.h (III-20).
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,18 +24,24 @@
 
 namespace flexdyn::linear {
 
-/// Where to linearize a model (CLI options of the MODEL form).
+/// A compiled model and where to linearize it (the MODEL form of `flexdyn-cli linearize/eig/tf/...`).
+/// Everything is in memory: the applications read the model file (io::ReadModelFile + Compile)
+/// and the state file (io::ReadStateFile) themselves.
 struct OperatingPointRequest {
   enum class Kind {
     kInitialState,  ///< the model's initial state (no option)
-    kAtTime,        ///< the state of a nonlinear run at `at_time_s` (--at-time)
-    kStateFile,     ///< a state vector from `state_file` (--state)
+    kAtTime,        ///< the state of a nonlinear run of `model` at `at_time_s` (--at-time)
+    kGivenState,    ///< the model state `state`, at t = 0 (--state FILE)
     kEquilibrium,   ///< a static equilibrium or steady spin found by the engine (--equilibrium)
   };
-  std::string model_path;
+  std::shared_ptr<const Model> model;  ///< required
   Kind kind = Kind::kInitialState;
-  double at_time_s = 0.0;
-  std::string state_file;
+  double at_time_s = 0.0;  ///< kAtTime: end of the run (model->simulation() settings), s, >= 0
+  /// kGivenState: (model->num_states()) a model state in the order of the `flexdyn-cli simulate`
+  /// columns after t (SI, rad; quaternions as q_w..q_z, normalized here).
+  Eigen::VectorXd state;
+  /// Names the model in diagnostics (the model file's path in the CLI; "" shows as "<model>").
+  std::string source_name;
 };
 
 /// The nonlinear problem at the operating point: x_dot = f(t, x, u), y = g(t, x, u) with
@@ -71,14 +78,17 @@ struct EquilibriumReport {
 bool FindModelEquilibrium(const Model& model, double t, Eigen::VectorXd* y,
                           EquilibriumReport* report = nullptr);
 
-/// Reads and compiles the model, finds the operating point and builds the problem. Problems with
-/// the model file, the state file, the nonlinear run or the equilibrium search go to
-/// *diagnostics; returns false on error. The returned f throws std::runtime_error if the engine
-/// fails at a perturbed state.
+/// Finds the operating point of request.model and builds the problem. Problems with the request
+/// (negative at_time_s, a state of the wrong size), the nonlinear run or the equilibrium search go
+/// to *diagnostics at SourceLoc{request.source_name}; returns false on error. Throws
+/// std::invalid_argument if request.model is null. The returned f holds the model and throws
+/// std::runtime_error if the engine fails at a perturbed state.
 bool MakeModelLinearizationProblem(const OperatingPointRequest& request,
                                    ModelLinearizationProblem* problem, Diagnostics* diagnostics);
 
-/// MakeModelLinearizationProblem + Linearize. `method` overrides problem.options.method when set.
+/// MakeModelLinearizationProblem + Linearize into *sys (A n x n, B n x m, C p x n, D p x m, named).
+/// `options` (nullptr: problem.options) replaces the engine's options; an empty
+/// options->variable_scale takes the engine's. *report is optional.
 bool LinearizeModel(const OperatingPointRequest& request, const LinearizationOptions* options,
                     StateSpace* sys, LinearizationReport* report, Diagnostics* diagnostics);
 
@@ -97,7 +107,8 @@ bool LinearizeModel(const OperatingPointRequest& request, const LinearizationOpt
 ///    their values (no continuous equivalent; a warning).
 /// `options` as for LinearizeModel (nullptr: the engine's defaults). *report (optional) gets the
 /// combined outcome (converged, evaluations, messages prefixed "plant: "/"controller: ").
-/// Returns false with *diagnostics on error (no controllers, model or operating-point problems).
+/// Returns false with *diagnostics on error (no controllers, operating-point problems), at
+/// SourceLoc{request.source_name}. Throws std::invalid_argument if request.model is null.
 bool LinearizeModelPlantController(const OperatingPointRequest& request,
                                    const LinearizationOptions* options, PlantControllerLoop* loop,
                                    LinearizationReport* report, Diagnostics* diagnostics);

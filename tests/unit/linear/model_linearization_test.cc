@@ -1,34 +1,31 @@
 // Unit tests of core/linear/model_linearization.cc: the state map of quaternion hinges, the
 // equilibrium search and the operating-point requests. References (per test): Euler's equations
 // of a torque-free spinning body in closed form, the pendulum's static equilibrium theta = 0,
-// the constant-torque body's closed-form state w = T t / I, and values written to a state file.
+// the constant-torque body's closed-form state w = T t / I, and a state given in memory.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <memory>
+#include <stdexcept>
 
 #include "core/io/model_file.h"
 #include "core/linear/model_linearization.h"
 #include "core/model/model.h"
 #include "test_paths.h"
+#include "unit/compile_text.h"
 
 namespace flexdyn::linear {
 namespace {
 
-using test::ScratchPath;
+using test::CompileModelText;
 using test::SourcePath;
 
 int Index(const std::vector<std::string>& names, const std::string& name) {
   const auto it = std::find(names.begin(), names.end(), name);
   EXPECT_NE(it, names.end()) << name;
   return static_cast<int>(it - names.begin());
-}
-
-std::string WriteModel(const std::string& name, const std::string& yaml) {
-  const std::string path = ScratchPath(name + ".yaml");
-  std::ofstream(path) << yaml;
-  return path;
 }
 
 // Axisymmetric body (I1 = I2 = 3, I3 = 5) spinning at W = 0.8 rad/s about z, no forces.
@@ -47,10 +44,11 @@ hinges:
 )";
 
 TEST(ModelLinearization, QuaternionHingeBecomesBodyFrameRotation) {
-  OperatingPointRequest req;
-  req.model_path = WriteModel("spinner", kSpinner);
-  ModelLinearizationProblem p;
   Diagnostics d;
+  OperatingPointRequest req;
+  req.model = CompileModelText(kSpinner, &d, "spinner.yaml");
+  ASSERT_TRUE(req.model) << d.FormatAll();
+  ModelLinearizationProblem p;
   ASSERT_TRUE(MakeModelLinearizationProblem(req, &p, &d)) << d.FormatAll();
   // 13 model states (q_w..q_z, x y z, 6 speeds) -> 12 linear states.
   ASSERT_EQ(p.x0.size(), 12);
@@ -113,7 +111,7 @@ TEST(ModelLinearization, EquilibriumOfPendulumIsHangingDown) {
   EXPECT_LT(rep.final_residual, 1e-10);
   // Linearized: theta_ddot = -m g l / I theta (reference: the compound pendulum).
   OperatingPointRequest req;
-  req.model_path = WriteModel("pendulum", kPendulum);
+  req.model = model;
   req.kind = OperatingPointRequest::Kind::kEquilibrium;
   StateSpace sys;
   ASSERT_TRUE(LinearizeModel(req, nullptr, &sys, nullptr, &d)) << d.FormatAll();
@@ -183,40 +181,48 @@ TEST(ModelLinearization, SteadySpinIsAnEquilibriumDespiteRoundOff) {
 
 TEST(ModelLinearization, AtTimeUsesTheNonlinearRun) {
   // box: w_z = 0.3 t / 8 (torqued_rigid_bodies.yaml header).
+  Diagnostics d;
   OperatingPointRequest req;
-  req.model_path = SourcePath("samples/torqued_rigid_bodies.yaml");
+  req.model = test::CompileModelFile(SourcePath("samples/torqued_rigid_bodies.yaml"), &d);
+  ASSERT_TRUE(req.model) << d.FormatAll();
   req.kind = OperatingPointRequest::Kind::kAtTime;
   req.at_time_s = 2.0;
   ModelLinearizationProblem p;
-  Diagnostics d;
   ASSERT_TRUE(MakeModelLinearizationProblem(req, &p, &d)) << d.FormatAll();
   EXPECT_DOUBLE_EQ(p.t, 2.0);
   EXPECT_NEAR(p.x0(Index(p.state_names, "hinge.box_free.w_z")), 0.3 * 2.0 / 8.0, 1e-9);
 }
 
-TEST(ModelLinearization, StateFileAndItsErrors) {
-  const std::string path = SourcePath("samples/pendulum_chain.yaml");
-  const std::string file = ScratchPath("chain_state.txt");
-  std::ofstream(file) << "0.01 0.02 0.03 0.1 0.2 0.3\n";
-  OperatingPointRequest req;
-  req.model_path = path;
-  req.kind = OperatingPointRequest::Kind::kStateFile;
-  req.state_file = file;
-  ModelLinearizationProblem p;
+TEST(ModelLinearization, GivenStateAndRequestErrors) {
   Diagnostics d;
+  OperatingPointRequest req;
+  req.model = test::CompileModelFile(SourcePath("samples/pendulum_chain.yaml"), &d);
+  ASSERT_TRUE(req.model) << d.FormatAll();
+  req.kind = OperatingPointRequest::Kind::kGivenState;
+  req.state.resize(6);
+  req.state << 0.01, 0.02, 0.03, 0.1, 0.2, 0.3;
+  ModelLinearizationProblem p;
   ASSERT_TRUE(MakeModelLinearizationProblem(req, &p, &d)) << d.FormatAll();
-  Eigen::VectorXd expected(6);
-  expected << 0.01, 0.02, 0.03, 0.1, 0.2, 0.3;
-  EXPECT_EQ(p.x0, expected);
-  std::ofstream(file) << "1 2\n3 4\n5 6\n";
+  EXPECT_EQ(p.x0, req.state);
+  EXPECT_DOUBLE_EQ(p.t, 0.0);
+  // A state of the wrong size is an error at the request's source name.
+  req.state = Eigen::VectorXd::Zero(3);
+  req.source_name = "chain.yaml";
   Diagnostics d2;
   EXPECT_FALSE(MakeModelLinearizationProblem(req, &p, &d2));
-  EXPECT_NE(d2.FormatAll().find("got 3 x 2"), std::string::npos) << d2.FormatAll();
+  EXPECT_NE(d2.FormatAll().find("chain.yaml: error: state: needs 6 values"), std::string::npos)
+      << d2.FormatAll();
+  EXPECT_NE(d2.FormatAll().find("got 3"), std::string::npos) << d2.FormatAll();
   req.kind = OperatingPointRequest::Kind::kAtTime;
   req.at_time_s = -1.0;
   Diagnostics d3;
   EXPECT_FALSE(MakeModelLinearizationProblem(req, &p, &d3));
-  EXPECT_TRUE(d3.has_errors());
+  EXPECT_NE(d3.FormatAll().find("chain.yaml: error: --at-time: the time must be >= 0 s"),
+            std::string::npos) << d3.FormatAll();
+  // No model: API misuse.
+  OperatingPointRequest empty;
+  StateSpace sys;
+  EXPECT_THROW(LinearizeModel(empty, nullptr, &sys, nullptr, &d3), std::invalid_argument);
 }
 
 }  // namespace

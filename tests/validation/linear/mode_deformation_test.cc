@@ -20,6 +20,7 @@
 #include "core/linear/mode_deformation.h"
 #include "core/linear/model_linearization.h"
 #include "core/model/model.h"
+#include "unit/compile_text.h"
 #include "validation/validation_util.h"
 
 namespace flexdyn::test {
@@ -30,15 +31,14 @@ TEST(ModeDeformation, ClampedBoomFirstModeIsTheEulerBernoulliShape) {
   std::ofstream(path) << "flexdyn_model: 1\nname: clamped_boom\nbodies:\n  - name: boom\n"
                       << AppendageBoomFlexible()
                       << "hinges:\n  - {name: root, p: {body: inertial}, q: {body: boom}, type: fixed}\n";
-  linear::OperatingPointRequest request;
-  request.model_path = path;
-  linear::StateSpace sys;
+  // The side files are named relative to the model file, so the text goes through a file.
   Diagnostics diags;
+  const std::shared_ptr<const Model> model = CompileModelFile(path, &diags);
+  ASSERT_TRUE(model) << diags.FormatAll();
+  linear::OperatingPointRequest request;
+  request.model = model;
+  linear::StateSpace sys;
   ASSERT_TRUE(linear::LinearizeModel(request, nullptr, &sys, nullptr, &diags)) << diags.FormatAll();
-  Diagnostics compile_diags;
-  const std::shared_ptr<const Model> model =
-      Compile(io::ReadModelFile(path, &compile_diags), CompileOptions{}, &compile_diags);
-  ASSERT_TRUE(model) << compile_diags.FormatAll();
 
   const std::vector<linear::Mode> modes = linear::CalcModes(sys);
   ASSERT_EQ(modes.size(), 12u);  // six modes, undamped: +-j omega

@@ -36,6 +36,7 @@
 #include "core/linear/plant_controller.h"
 #include "core/linear/transfer_function.h"
 #include "test_paths.h"
+#include "unit/compile_text.h"
 #include "unit/linear/linear_test_util.h"
 
 namespace flexdyn::test {
@@ -46,10 +47,20 @@ using T = TransferFunctionType;
 
 std::string Data(const std::string& name) { return SourcePath("tests/validation/linear/data/" + name); }
 
-linear::PlantControllerLoop LoadLoop(const std::string& file) {
+// The in-memory request of a data file at its initial state.
+linear::OperatingPointRequest Request(const std::string& file) {
+  Diagnostics d;
   linear::OperatingPointRequest req;
-  req.model_path = Data(file);
+  req.model = CompileModelFile(Data(file), &d);
+  EXPECT_TRUE(req.model) << d.FormatAll();
+  req.source_name = Data(file);
+  return req;
+}
+
+linear::PlantControllerLoop LoadLoop(const std::string& file) {
+  const linear::OperatingPointRequest req = Request(file);
   linear::PlantControllerLoop loop;
+  if (!req.model) return loop;
   linear::LinearizationReport report;
   Diagnostics d;
   EXPECT_TRUE(linear::LinearizeModelPlantController(req, nullptr, &loop, &report, &d)) << d.FormatAll();
@@ -153,8 +164,8 @@ TEST(ModelPartition, ClosedLoopOfTheInterconnectionIsTheModelsClosedLoop) {
     const linear::PlantControllerLoop loop = LoadLoop(file);
     const linear::StateSpace t5 = linear::MakeTypedTransferFunction(
         loop, T::kV, loop.control_output_names()[0], loop.control_output_names()[0]);
-    linear::OperatingPointRequest req;
-    req.model_path = Data(file);
+    const linear::OperatingPointRequest req = Request(file);
+    ASSERT_TRUE(req.model);
     linear::StateSpace cl;
     linear::LinearizationReport rep;
     Diagnostics d;
@@ -226,8 +237,8 @@ TEST(ModelPartition, SameTypesAsThePartitionFileOnTheClosedLoop) {
   // Lead + actuator lag: B = control.acs.act.x1 is a controller state, so the report's exchange
   // path (closed-loop linearization + rotor_lead_lag_partition.yaml) applies too.
   const linear::PlantControllerLoop loop = LoadLoop("rotor_lead_lag.yaml");
-  linear::OperatingPointRequest req;
-  req.model_path = Data("rotor_lead_lag.yaml");
+  const linear::OperatingPointRequest req = Request("rotor_lead_lag.yaml");
+  ASSERT_TRUE(req.model);
   linear::StateSpace cl;
   linear::LinearizationReport rep;
   Diagnostics d;

@@ -33,6 +33,7 @@
 #include "core/linear/time_response.h"
 #include "core/model/model.h"
 #include "test_paths.h"
+#include "unit/compile_text.h"
 
 namespace flexdyn::test {
 namespace {
@@ -42,11 +43,13 @@ using cd = std::complex<double>;
 linear::StateSpace LinearizeSample(const std::string& path, linear::OperatingPointRequest::Kind kind,
                                    const linear::LinearizationOptions* options = nullptr,
                                    linear::LinearizationReport* report = nullptr) {
+  Diagnostics d;
   linear::OperatingPointRequest req;
-  req.model_path = path;
+  req.model = CompileModelFile(path, &d);
+  EXPECT_TRUE(req.model) << d.FormatAll();
+  if (!req.model) return {};
   req.kind = kind;
   linear::StateSpace sys;
-  Diagnostics d;
   linear::LinearizationReport local;
   EXPECT_TRUE(linear::LinearizeModel(req, options, &sys, report ? report : &local, &d)) << d.FormatAll();
   return sys;
@@ -168,11 +171,12 @@ double EffectiveInertia(double p1) {  // crank and rocker about their pivots, co
 
 TEST(ModelPlant, FourBarPendulumClosedLoop) {
   const std::string path = SourcePath("samples/four_bar_pendulum.yaml");
+  Diagnostics d;
   linear::OperatingPointRequest req;
-  req.model_path = path;
+  req.model = CompileModelFile(path, &d);
+  ASSERT_TRUE(req.model) << d.FormatAll();
   req.kind = linear::OperatingPointRequest::Kind::kEquilibrium;
   linear::ModelLinearizationProblem problem;
-  Diagnostics d;
   ASSERT_TRUE(linear::MakeModelLinearizationProblem(req, &problem, &d)) << d.FormatAll();
   const linear::StateSpace sys = linear::Linearize(problem.f, problem.t, problem.x0, problem.u0,
                                                    problem.state_names, problem.input_names,
@@ -308,7 +312,7 @@ double CompareLinearNonlinear(const std::string& path, double t_end, double dt,
   EXPECT_EQ(integration::Simulate(model, so, &history).status, integration::RunStatus::kCompleted);
 
   linear::OperatingPointRequest req;
-  req.model_path = path;
+  req.model = model;  // the model of the nonlinear run
   req.kind = linear::OperatingPointRequest::Kind::kEquilibrium;
   linear::ModelLinearizationProblem problem;
   EXPECT_TRUE(linear::MakeModelLinearizationProblem(req, &problem, &d)) << d.FormatAll();
