@@ -28,6 +28,13 @@ if(FLEXDYN_BUILD_BENCH)
   # The Simbody peer benchmark is optional (CI has no Simbody): its own executable, own main().
   set(simbody_bench_source ${CMAKE_CURRENT_SOURCE_DIR}/bench/simbody_chain_bench.cc)
   list(REMOVE_ITEM bench_sources ${simbody_bench_source})
+  # The workbench benchmark needs Qt and its own main() (a QApplication).
+  set(workbench_bench_source ${CMAKE_CURRENT_SOURCE_DIR}/bench/workbench_bench.cc)
+  list(REMOVE_ITEM bench_sources ${workbench_bench_source})
+  if(benchmark_FOUND AND TARGET flexdyn_workbench)
+    add_executable(flexdyn_workbench_bench ${workbench_bench_source})
+    target_link_libraries(flexdyn_workbench_bench PRIVATE flexdyn_workbench benchmark::benchmark)
+  endif()
   if(benchmark_FOUND AND bench_sources)
     add_executable(flexdyn_bench ${bench_sources})
     target_link_libraries(flexdyn_bench PRIVATE flexdyn_core benchmark::benchmark benchmark::benchmark_main)

@@ -19,7 +19,7 @@ bash app/scripts/install-deps.sh
 
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release
 # Only the programs this script runs; the tests are built by tests/run-all.sh.
-# (flexdyn-plot needs Qt/Qwt; the GUI `flexdyn` is built when it exists.)
+# (flexdyn-plot and the workbench `flexdyn` need Qt/Qwt; built when they exist.)
 known_targets=$(ninja -C "$build_dir" -t targets all 2>/dev/null || true)
 targets=(flexdyn-cli)
 for optional in flexdyn-plot flexdyn; do

@@ -11,3 +11,5 @@ target_link_libraries(flexdyn_workbench PUBLIC flexdyn_widgets flexdyn_core Qt5:
 add_executable(flexdyn main.cc)
 target_compile_definitions(flexdyn PRIVATE FLEXDYN_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 target_link_libraries(flexdyn PRIVATE flexdyn_workbench)
+# Beside flexdyn-cli, where app/scripts/run-sample.sh looks for it.
+set_target_properties(flexdyn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app)

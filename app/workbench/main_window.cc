@@ -49,7 +49,10 @@ MainWindow::MainWindow(const QString& samples_dir, int autosave_ms, QWidget* par
   createDocks();
   createActions();
 
-  connect(document_, &Document::replaced, this, [this] { has_selection_ = false; });
+  connect(document_, &Document::replaced, this, [this] {
+    has_selection_ = false;
+    QMetaObject::invokeMethod(view_, &widgets::TopologyView::fitGraph, Qt::QueuedConnection);
+  });
   connect(document_, &Document::specChanged, this, &MainWindow::onSpecChanged);
   connect(document_, &Document::compiled, this, &MainWindow::onCompiled);
   connect(document_, &Document::pathChanged, this, &MainWindow::updateTitle);
@@ -90,10 +93,11 @@ void MainWindow::createDocks() {
   auto* scroll = new QScrollArea;
   scroll->setWidget(form_);
   scroll->setWidgetResizable(true);
-  scroll->setMinimumWidth(380);
+  scroll->setMinimumWidth(460);
   QDockWidget* properties = dock("Properties", "propertiesDock", scroll, Qt::RightDockWidgetArea);
   diagnostics_ = new widgets::DiagnosticsView;
-  dock("Diagnostics", "diagnosticsDock", diagnostics_, Qt::BottomDockWidgetArea);
+  QDockWidget* diagnostics = dock("Diagnostics", "diagnosticsDock", diagnostics_, Qt::BottomDockWidgetArea);
+  resizeDocks({diagnostics}, {150}, Qt::Vertical);
   undo_view_ = new QUndoView(document_->undoStack());
   undo_view_->setEmptyLabel("<opened>");
   QDockWidget* history = dock("Undo history", "undoDock", undo_view_, Qt::RightDockWidgetArea);
@@ -164,7 +168,10 @@ void MainWindow::createActions() {
   remove->setShortcut(QKeySequence::Delete);
   remove->setShortcutContext(Qt::WidgetWithChildrenShortcut);
   tree_->addAction(remove);
-  QAction* tidy = edit->addAction("&Tidy layout", graph_edits_, &GraphEditController::tidy);
+  QAction* tidy = edit->addAction("&Tidy layout", this, [this] {
+    graph_edits_->tidy();
+    view_->fitGraph();
+  });
 
   view_menu_ = menuBar()->addMenu("&View");
   view_menu_->addAction("&Start page", this, [this] { showStartPage(true); });

@@ -25,7 +25,7 @@ endif()
 
 # The workbench (app/workbench): real widgets driven by QTest events.
 if(TARGET flexdyn_workbench)
-  foreach(t workbench_edit_test workbench_graph_test workbench_files_test)
+  foreach(t workbench_edit_test workbench_graph_test workbench_files_test workbench_build_model_test)
     flexdyn_add_gui_test(${t} flexdyn_workbench)
     target_compile_definitions(${t} PRIVATE FLEXDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})
