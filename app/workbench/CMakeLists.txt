@@ -8,7 +8,8 @@ add_library(flexdyn_workbench STATIC ${FLEXDYN_WORKBENCH_SOURCES})
 set_target_properties(flexdyn_workbench PROPERTIES AUTOMOC ON)
 target_link_libraries(flexdyn_workbench PUBLIC flexdyn_widgets flexdyn_core Qt5::Concurrent)
 
-add_executable(flexdyn main.cc)
+add_executable(flexdyn main.cc ${PROJECT_SOURCE_DIR}/resources/flexdyn.qrc)
+set_target_properties(flexdyn PROPERTIES AUTORCC ON)
 target_compile_definitions(flexdyn PRIVATE FLEXDYN_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 target_link_libraries(flexdyn PRIVATE flexdyn_workbench)
 # Beside flexdyn-cli, where app/scripts/run-sample.sh looks for it.

@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "core/io/model_file.h"
+#include "core/io/model_file_geometry.h"
 
 namespace flexdyn::workbench {
 namespace {
@@ -80,6 +81,11 @@ bool Document::saveAs(const QString& path, QString* error) {
     if (error) *error = QString::fromStdString(message);
     return false;
   }
+  // Relative mesh paths now count from the new file (WriteModelFile wrote them so).
+  for (BodySpec& body : spec_.bodies)
+    for (GeometrySpec& shape : body.geometry)
+      if (!shape.mesh_file.empty())
+        shape.mesh_file = io::RebaseRelativePath(shape.mesh_file, spec_.source_file, path.toStdString());
   spec_.source_file = path.toStdString();
   path_ = path;
   undo_stack_.setClean();

@@ -3,6 +3,7 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QIcon>
 #include <QMessageBox>
 #include <QTimer>
 #include <cstdio>
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName("FlexDyn");
   QApplication::setApplicationName("flexdyn");
   QApplication::setApplicationVersion("0.1.0");
+  QApplication::setWindowIcon(QIcon(":/icons/flexdyn.svg"));
 
   QCommandLineParser parser;
   parser.setApplicationDescription("FlexDyn workbench: flexible spacecraft dynamics and control");

@@ -8,6 +8,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QScrollArea>
 #include <QSettings>
@@ -17,6 +18,7 @@
 #include <QUndoView>
 
 #include "app/workbench/autosave.h"
+#include "app/workbench/cli_commands.h"
 #include "app/workbench/file_controller.h"
 #include "app/workbench/graph_edit_controller.h"
 #include "app/workbench/spec_commands.h"
@@ -32,7 +34,8 @@ using io::SpecItem;
 using io::SpecSection;
 
 MainWindow::MainWindow(const QString& samples_dir, int autosave_ms, QWidget* parent)
-    : QMainWindow(parent), document_(new Document(this)) {
+    : QMainWindow(parent), document_(new Document(this)), samples_dir_(samples_dir),
+      autosave_ms_(autosave_ms) {
   setObjectName("FlexDynMainWindow");
   setAcceptDrops(true);
   scene_ = new widgets::TopologyScene(this);
@@ -129,6 +132,17 @@ void MainWindow::createActions() {
   file->addAction("&Export YAML (all inline)...", this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, "Export YAML", QString(), "YAML (*.yaml)");
     if (!path.isEmpty()) files_->exportYaml(path);
+  });
+  file->addAction("&Command lines...", this, [this] {
+    QMessageBox box(QMessageBox::Information, "flexdyn-cli command lines",
+                    "These commands run this model headless (save it first):", QMessageBox::Close, this);
+    box.setDetailedText(CliCommandLines(document_->spec(), document_->path()));
+    box.exec();
+  });
+  file->addAction("New &window", this, [this] {
+    auto* window = new MainWindow(samples_dir_, autosave_ms_);
+    window->setAttribute(Qt::WA_DeleteOnClose);
+    window->show();
   });
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);

@@ -68,6 +68,8 @@ class MainWindow : public QMainWindow {
   void selectDiagnostic(const QString& field_path);
 
   Document* document_;
+  QString samples_dir_;
+  int autosave_ms_ = 0;
   FileController* files_ = nullptr;
   GraphEditController* graph_edits_ = nullptr;
   Autosaver* autosaver_ = nullptr;

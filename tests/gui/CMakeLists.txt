@@ -30,4 +30,13 @@ if(TARGET flexdyn_workbench)
     target_compile_definitions(${t} PRIVATE FLEXDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})
   endforeach()
+  target_compile_definitions(workbench_files_test PRIVATE FLEXDYN_CLI_PATH="$<TARGET_FILE:flexdyn-cli>")
+  add_dependencies(workbench_files_test flexdyn-cli)
+endif()
+
+# The function-of-time editor (widgets/time_function_editor.h) in the workbench's property form.
+if(TARGET flexdyn_workbench)
+  flexdyn_add_gui_test(time_function_editor_test flexdyn_workbench)
+  target_compile_definitions(time_function_editor_test PRIVATE FLEXDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(time_function_editor_test PRIVATE ${PROJECT_SOURCE_DIR})
 endif()

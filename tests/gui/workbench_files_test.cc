@@ -9,6 +9,7 @@
 #include <csignal>
 
 #include "app/workbench/autosave.h"
+#include "app/workbench/cli_commands.h"
 #include "app/workbench/file_controller.h"
 #include "app/workbench/graph_edit_controller.h"
 #include "app/workbench/main_window.h"
@@ -111,6 +112,32 @@ class WorkbenchFilesTest : public QObject {
       w.document()->undoStack()->undo();  // clean again
       QCOMPARE(Autosaver::FindRecoveryFiles(dir).size(), 0);
     }
+  }
+
+  // The exported command lines run: the simulate line of an edited, saved model produces the
+  // CSV with the edited end time.
+  void commandLinesRunTheModel() {
+    const QString dir = t::ScratchDir("commands");
+    MainWindow w(QString(), 0);
+    QVERIFY(w.files()->open(t::SamplePath("rigid_tumbler.yaml")));
+    const auto* t_end = flexdyn::io::FindField(flexdyn::io::SpecSection::kSimulation, "t_end");
+    flexdyn::workbench::PushFieldEdit(w.document(), {flexdyn::io::SpecSection::kSimulation, -1}, *t_end, 1.5, 0);
+    QVERIFY(w.files()->saveTo(dir + "/tumbler.yaml"));
+    const QStringList lines = flexdyn::workbench::CliCommandLines(w.document()->spec(), w.document()->path()).split('\n');
+    QString simulate;
+    for (const QString& line : lines)
+      if (line.startsWith("flexdyn-cli simulate")) simulate = line;
+    QVERIFY(simulate.contains("--t-end 1.5"));
+    simulate.replace(0, QString("flexdyn-cli").size(), QStringLiteral(FLEXDYN_CLI_PATH));
+    QProcess shell;
+    shell.setWorkingDirectory(dir);
+    shell.start("/bin/sh", {"-c", simulate});
+    QVERIFY(shell.waitForFinished(60000));
+    QCOMPARE(shell.exitCode(), 0);
+    QFile csv(dir + "/tumbler.csv");
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    const QList<QByteArray> rows = csv.readAll().trimmed().split('\n');
+    QCOMPARE(rows.last().split(',').first().toDouble(), 1.5);
   }
 
   void screenshotOfASample() {
