@@ -20,6 +20,7 @@ struct TopologyNode {
   bool has_position = false;    ///< from the model's layout: section
   QPointF position;
   int depth = -1;               ///< tree depth (0 = ground), -1 = not connected
+  bool has_error = false;       ///< a diagnostic of severity error names this body
 };
 
 struct TopologyEdge {
@@ -28,6 +29,7 @@ struct TopologyEdge {
   QString type;      ///< "free", "revolute 3", ...
   bool loop = false;   ///< closes a loop (not in the spanning tree)
   bool valid = true;   ///< both ends exist
+  bool has_error = false;  ///< a diagnostic of severity error names this hinge
 };
 
 struct TopologyGraph {

@@ -57,7 +57,8 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget
   painter->setRenderHint(QPainter::Antialiasing);
   const QRectF r = box();
   const bool selected = isSelected();
-  QPen border(selected ? QColor(30, 110, 230) : QColor(70, 70, 70), selected ? 2.5 : 1.2);
+  QPen border(selected ? QColor(30, 110, 230) : node_.has_error ? QColor(210, 30, 30) : QColor(70, 70, 70),
+              selected || node_.has_error ? 2.5 : 1.2);
   if (node_.kind == TopologyNode::Kind::kGround) {
     painter->setPen(border);
     painter->setBrush(QBrush(QColor(200, 200, 200), Qt::BDiagPattern));
@@ -67,7 +68,7 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget
     painter->setBrush(flexible ? QColor(222, 242, 222) : QColor(225, 232, 245));
     if (flexible) {
       border.setStyle(Qt::DashLine);
-      if (!selected) border.setColor(QColor(40, 130, 60));
+      if (!selected && !node_.has_error) border.setColor(QColor(40, 130, 60));
     }
     painter->setPen(border);
     painter->drawRoundedRect(r, 8, 8);
@@ -158,7 +159,7 @@ QPainterPath EdgeItem::shape() const {
 
 void EdgeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
   painter->setRenderHint(QPainter::Antialiasing);
-  QColor color = !edge_.valid ? QColor(200, 30, 30) : edge_.loop ? QColor(220, 120, 0) : QColor(50, 50, 50);
+  QColor color = !edge_.valid || edge_.has_error ? QColor(200, 30, 30) : edge_.loop ? QColor(220, 120, 0) : QColor(50, 50, 50);
   if (isSelected()) color = QColor(30, 110, 230);
   QPen pen(color, isSelected() ? 2.5 : 1.6);
   if (edge_.loop) pen.setStyle(Qt::DashLine);

@@ -73,6 +73,12 @@ QPointF TopologyScene::nodeScenePosition(const QString& name) const {
 }
 
 void TopologyScene::setGraph(const TopologyGraph& graph) {
+  if (dragging_node_ || connect_from_) {  // not under the mouse: after the gesture
+    pending_graph_ = graph;
+    has_pending_graph_ = true;
+    return;
+  }
+  has_pending_graph_ = false;
   QString kind, name;
   for (QGraphicsItem* item : selectedItems()) {
     if (auto* node = dynamic_cast<NodeItem*>(item)) kind = "body", name = node->name();
@@ -189,11 +195,13 @@ void TopologyScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event) {
       if (target->name() == kGround) emit hingeRequested(target->name(), from);
       else emit hingeRequested(from, target->name());
     }
+    if (has_pending_graph_) setGraph(pending_graph_);
     event->accept();
     return;
   }
   QGraphicsScene::mouseReleaseEvent(event);
   dragging_node_ = false;
+  if (has_pending_graph_) setGraph(pending_graph_);
 }
 
 void TopologyScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) {

@@ -65,6 +65,8 @@ class TopologyScene : public QGraphicsScene {
   NodeItem* connect_from_ = nullptr;
   QGraphicsLineItem* rubber_line_ = nullptr;
   bool dragging_node_ = false;
+  TopologyGraph pending_graph_;  // arrived during a gesture
+  bool has_pending_graph_ = false;
   int drag_session_ = 0;
 };
 

@@ -54,9 +54,9 @@ void Document::resetToNew() {
   spec_.name = "untitled";
   path_.clear();
   emit pathChanged(path_);
+  scheduleCompile();
   emit replaced();
   emit specChanged();
-  scheduleCompile();
 }
 
 bool Document::load(const QString& path, Diagnostics* diagnostics) {
@@ -69,9 +69,9 @@ bool Document::load(const QString& path, Diagnostics* diagnostics) {
   undo_stack_.clear();
   path_ = path;
   emit pathChanged(path_);
+  scheduleCompile();
   emit replaced();
   emit specChanged();
-  scheduleCompile();
   return true;
 }
 
@@ -105,14 +105,14 @@ bool Document::loadRecovered(const QString& recovery_path, const QString& origin
 
 void Document::replaceSpec(const ModelSpec& spec) {
   spec_ = spec;
+  scheduleCompile();  // first, so that isCompiling() is true for the views
   emit specChanged();
-  scheduleCompile();
 }
 
 void Document::applyField(const io::FieldDescriptor& field, int index, const io::FieldValue& value) {
   field.set(&spec_, index, value);
-  emit specChanged();
   scheduleCompile();
+  emit specChanged();
 }
 
 void Document::setNodePosition(const std::string& node, const Eigen::Vector2d& xy) {

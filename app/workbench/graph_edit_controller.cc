@@ -16,6 +16,7 @@ GraphEditController::GraphEditController(Document* document, widgets::TopologySc
                                          QObject* parent)
     : QObject(parent), document_(document), scene_(scene) {
   connect(document, &Document::specChanged, this, &GraphEditController::refreshScene);
+  connect(document, &Document::compiled, this, &GraphEditController::refreshScene);  // error marks
   connect(document, &Document::layoutChanged, this, [this] {
     QMap<QString, QPointF> positions;
     for (const auto& [name, xy] : document_->spec().layout.node_positions)
@@ -56,7 +57,11 @@ GraphEditController::GraphEditController(Document* document, widgets::TopologySc
   refreshScene();
 }
 
-void GraphEditController::refreshScene() { scene_->setGraph(MakeTopologyGraph(document_->spec())); }
+void GraphEditController::refreshScene() {
+  // The diagnostics belong to the spec only once its compile has finished.
+  const bool current = !document_->isCompiling();
+  scene_->setGraph(MakeTopologyGraph(document_->spec(), current ? &document_->diagnostics() : nullptr));
+}
 
 void GraphEditController::addBody(const QPointF& scene_position) {
   const std::string name = UniqueItemName(document_->spec(), SpecSection::kBody, "body");

@@ -5,7 +5,20 @@
 
 namespace flexdyn::workbench {
 
-widgets::TopologyGraph MakeTopologyGraph(const ModelSpec& spec) {
+namespace {
+
+bool NamedByError(const Diagnostics* diagnostics, const std::string& path) {
+  if (!diagnostics) return false;
+  for (const Diagnostic& d : diagnostics->items())
+    if (d.severity == Severity::kError && d.field.compare(0, path.size(), path) == 0 &&
+        (d.field.size() == path.size() || d.field[path.size()] == '.'))
+      return true;
+  return false;
+}
+
+}  // namespace
+
+widgets::TopologyGraph MakeTopologyGraph(const ModelSpec& spec, const Diagnostics* diagnostics) {
   using widgets::TopologyNode;
   const SpecTopology topo = DescribeTopology(spec);
   widgets::TopologyGraph graph;
@@ -34,6 +47,7 @@ widgets::TopologyGraph MakeTopologyGraph(const ModelSpec& spec) {
     for (const WheelSpec& w : spec.wheels)
       for (const SensorSpec& s : spec.sensors)
         if (s.name == w.sensor && s.point.body == body.name) node.wheels << QString::fromStdString(w.name);
+    node.has_error = NamedByError(diagnostics, io::ItemPath(spec, {io::SpecSection::kBody, static_cast<int>(b)}));
     place(&node);
     graph.nodes.push_back(node);
   }
@@ -46,6 +60,7 @@ widgets::TopologyGraph MakeTopologyGraph(const ModelSpec& spec) {
     edge.type = QString::fromStdString(io::HingeTypeName(h));
     edge.valid = topo.hinge_valid[k];
     edge.loop = edge.valid && !topo.hinge_in_tree[k];
+    edge.has_error = NamedByError(diagnostics, io::ItemPath(spec, {io::SpecSection::kHinge, static_cast<int>(k)}));
     graph.edges.push_back(edge);
   }
   return graph;

@@ -6,6 +6,7 @@
 
 namespace flexdyn::workbench {
 
-widgets::TopologyGraph MakeTopologyGraph(const ModelSpec& spec);
+/// `diagnostics` (optional): bodies and hinges named by an error are flagged.
+widgets::TopologyGraph MakeTopologyGraph(const ModelSpec& spec, const Diagnostics* diagnostics = nullptr);
 
 }  // namespace flexdyn::workbench

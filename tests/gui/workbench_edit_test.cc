@@ -163,6 +163,8 @@ class WorkbenchEditTest : public QObject {
     QTest::keyClick(t::LineEditOf(jzz), Qt::Key_Return);
     QVERIFY(t::WaitCompiled(w->document()));
     QVERIFY(w->document()->hasErrors());
+    for (const auto& node : w->topologyScene()->graph().nodes)  // the graph marks the body
+      QCOMPARE(node.has_error, node.name == "damper");
     ClickTreeItem(w.get(), "platform");  // look elsewhere first
     flexdyn::widgets::DiagnosticsView* view = w->diagnosticsView();
     QTreeWidgetItem* error = nullptr;
@@ -176,6 +178,9 @@ class WorkbenchEditTest : public QObject {
     QVERIFY(focused);
     QVERIFY(w->propertyForm()->editorFor("inertia.xx")->isAncestorOf(focused) ||
             w->propertyForm()->editorFor("inertia.xx") == focused);
+    w->topologyView()->fitGraph();
+    QApplication::processEvents();
+    QVERIFY(w->grab().save(t::ScratchDir("screenshots-edit") + "/diagnostic_selected.png"));
   }
 };
 
