@@ -4,6 +4,7 @@
 // start restores it, and a screenshot of the window on a sample (left in the scratch directory
 // to look at) is not blank.
 #include <QImage>
+#include <QMimeData>
 #include <QProcess>
 #include <QUndoStack>
 #include <csignal>
@@ -76,6 +77,29 @@ class WorkbenchFilesTest : public QObject {
     QCOMPARE(reopened.document()->spec().layout.node_positions.size(), size_t(3));
     QCOMPARE(QString::fromStdString(flexdyn::io::FormatModelText(reopened.document()->spec())),
              QString::fromStdString(flexdyn::io::FormatModelText(w.document()->spec())));
+  }
+
+  // A model file dropped on the window opens; Revert throws the edits away.
+  void dropOpensAndRevertDiscards() {
+    MainWindow w(QString(), 0);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(t::SamplePath("four_bar.yaml"))});
+    QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&w, &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(QPointF(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&w, &drop);
+    QCOMPARE(w.document()->path(), t::SamplePath("four_bar.yaml"));
+    const std::string original = flexdyn::io::FormatModelText(w.document()->spec());
+    w.graphEdits()->addBody(QPointF(0, 0));
+    QVERIFY(w.document()->isDirty());
+    w.files()->revert();
+    QVERIFY(!w.document()->isDirty());
+    QCOMPARE(QString::fromStdString(flexdyn::io::FormatModelText(w.document()->spec())),
+             QString::fromStdString(original));
+    QVERIFY(w.files()->recentFiles().contains(t::SamplePath("four_bar.yaml")));
   }
 
   void autosaveSurvivesSigkill() {
