@@ -46,8 +46,10 @@ StartPage::StartPage(const QString& samples_dir, QWidget* parent) : QWidget(pare
   samples_ = new QListWidget;
   samples_->setObjectName("samples");
   samples_->setWordWrap(true);
+  samples_->setSpacing(3);
+  samples_->setAlternatingRowColors(true);
   for (const QFileInfo& f : QDir(samples_dir).entryInfoList({"*.yaml"}, QDir::Files, QDir::Name)) {
-    auto* item = new QListWidgetItem(QString("%1 - %2").arg(f.completeBaseName(), Describe(f.absoluteFilePath())));
+    auto* item = new QListWidgetItem(QString("%1\n%2").arg(f.completeBaseName(), Describe(f.absoluteFilePath())));
     item->setData(Qt::UserRole, f.absoluteFilePath());
     item->setToolTip(f.absoluteFilePath());
     samples_->addItem(item);
