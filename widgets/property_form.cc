@@ -12,6 +12,7 @@
 #include <QVBoxLayout>
 
 #include "widgets/quantity_spin_box.h"
+#include "widgets/time_function_editor.h"
 
 namespace flexdyn::widgets {
 namespace {
@@ -149,6 +150,16 @@ QWidget* PropertyForm::makeEditor(const io::FieldDescriptor& field, const ModelS
       }
       break;
     }
+    case io::FieldKind::kLoadFunction:
+    case io::FieldKind::kTimeFunction: {
+      auto* function = new TimeFunctionEditor(f);
+      function->setTimeSpan(spec.simulation.t_end);
+      connect(function, &TimeFunctionEditor::valueEdited, this,
+              [emit_edit](const io::FieldValue& v, int session) { emit_edit(v, session); });
+      connect(function, &TimeFunctionEditor::inputError, this, &PropertyForm::inputError);
+      editor = function;
+      break;
+    }
   }
   editor->setToolTip(QString::fromStdString(field.help));
   if (!field.set) editor->setEnabled(false);  // read-only (e.g. the mode count of FE data)
@@ -219,6 +230,9 @@ void PropertyForm::refresh(const ModelSpec& spec) {
       }
       if (combo->findText(text) < 0) combo->addItem(text);
       combo->setCurrentText(text);
+    } else if (auto* function = qobject_cast<TimeFunctionEditor*>(editor)) {
+      function->setTimeSpan(spec.simulation.t_end);
+      function->setValue(v);  // in place: rows are rebuilt only for another type
     } else {
       const Eigen::Vector3d& vec = std::get<Eigen::Vector3d>(v);
       for (int k = 0; k < 3; ++k) {

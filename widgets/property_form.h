@@ -27,7 +27,7 @@ class PropertyForm : public QWidget {
   io::SpecItem item() const { return item_; }
   bool hasItem() const { return has_item_; }
   /// The editor widget of a field (for tests): QuantitySpinBox, QLineEdit, QComboBox, QCheckBox,
-  /// or for kVector3 a QWidget holding three QuantitySpinBox.
+  /// for kVector3 a QWidget holding three QuantitySpinBox, for functions a TimeFunctionEditor.
   QWidget* editorFor(const std::string& key) const;
   /// Selects and focuses the editor of a field (a diagnostic was clicked).
   void focusField(const std::string& key);

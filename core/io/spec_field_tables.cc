@@ -2,6 +2,8 @@
 // follow docs/model-format.md (tests/unit/io/spec_fields_test.cc checks every key is documented).
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <type_traits>
 
 #include "core/io/spec_field_builders.h"
 #include "core/io/spec_field_tables.h"
@@ -14,6 +16,21 @@ using namespace fields;
 
 constexpr Dimension kGravParameter{3, 0, -2, 0};
 constexpr Dimension kAcceleration{1, 0, -2, 0};
+
+// A function-of-time field (core/io/function_fields.h) read and written whole.
+template <typename Spec>
+FieldDescriptor Function(std::string key, std::string label, Dimension dimension,
+                         std::function<Spec&(ModelSpec&, int)> ref, std::string help) {
+  FieldDescriptor f;
+  f.key = std::move(key);
+  f.label = std::move(label);
+  f.kind = std::is_same_v<Spec, TimeFunctionSpec> ? FieldKind::kTimeFunction : FieldKind::kLoadFunction;
+  f.dimension = dimension;
+  f.help = std::move(help);
+  f.get = [ref](const ModelSpec& s, int i) { return FieldValue(ref(const_cast<ModelSpec&>(s), i)); };
+  f.set = [ref](ModelSpec* s, int i, const FieldValue& v) { ref(*s, i) = std::get<Spec>(v); };
+  return f;
+}
 
 }  // namespace
 
@@ -246,6 +263,12 @@ std::vector<FieldDescriptor> CoordinateFields(int k) {
     const CoordinateMode m = coord(s, i).mode;
     return m == CoordinateMode::kFree || m == CoordinateMode::kCommanded;
   };
+  FieldDescriptor prescribed = Function<TimeFunctionSpec>(
+      base + "prescribed", "Prescribed", value_dim,
+      [k](S& s, int i) -> TimeFunctionSpec& { return s.hinges[i].coordinates[k].prescribed; },
+      "prescribed: the coordinate as a function of time (its rate and acceleration follow)");
+  prescribed.applies = [coord](const S& s, int i) { return coord(s, i).mode == CoordinateMode::kPrescribed; };
+  fields.push_back(prescribed);
   for (FieldDescriptor& f : fields) f.group = name;
   return fields;
 }
@@ -331,6 +354,11 @@ std::vector<FieldDescriptor> MakeWheelFields() {
       num("initial_speed", "Initial speed", kAngularRate, &W::initial_speed,
           "spin rate at t = 0, relative to the sensor triad"),
       num("initial_angle", "Initial angle", kAngle, &W::initial_angle, "rotor angle at t = 0"),
+      Function<LoadFunctionSpec>(
+          "torque", "Motor torque", kTorque,
+          [](S& s, int i) -> LoadFunctionSpec& { return s.wheels[i].torque; },
+          "motor torque on the rotor about the spin axis (the body receives the reaction): a "
+          "value or a function of time as for loads"),
       num("max_torque", "Torque limit", kTorque, &W::max_torque, "the motor torque is clipped; 0 = none"),
       num("max_speed", "Speed limit", kAngularRate, &W::max_speed,
           "the motor stops pushing the wheel faster; 0 = none"),
@@ -351,10 +379,47 @@ std::vector<FieldDescriptor> MakeWheelFields() {
   return fields;
 }
 
+namespace {
+
+// The loads section (docs/model-format.md "loads"): a force and a torque at a sensor point,
+// each component a value or a function of time.
+std::vector<FieldDescriptor> MakeLoadFields() {
+  using S = ModelSpec;
+  std::vector<FieldDescriptor> fields = {
+      Text("name", "Name", [](S& s, int i) -> std::string& { return s.loads[i].name; },
+           "unique load name"),
+      NameRef("sensor", "Sensor", SpecSection::kSensor, false,
+              [](S& s, int i) -> std::string& { return s.loads[i].sensor; },
+              "the sensor point the load acts at"),
+      Choice("frame", "Frame", {"body", "inertial"},
+             [](const S& s, int i) { return static_cast<int>(s.loads[i].frame); },
+             [](S* s, int i, int k) { s->loads[i].frame = LoadSpec::Frame(k); },
+             "body: the components are along the sensor triad S (they turn with the body and its "
+             "elastic rotation at the point); inertial: along N"),
+  };
+  static const char* kAxes[3] = {"x", "y", "z"};
+  for (const bool force : {true, false}) {
+    const std::string key = force ? "force" : "torque";
+    for (int c = 0; c < 3; ++c) {
+      FieldDescriptor f = Function<LoadFunctionSpec>(
+          key + "[" + kAxes[c] + "]", kAxes[c], force ? kForce : kTorque,
+          [force, c](S& s, int i) -> LoadFunctionSpec& {
+            return force ? s.loads[i].force[c] : s.loads[i].torque[c];
+          },
+          std::string(force ? "force, N" : "torque (a pure couple), N m") + ", component " +
+              kAxes[c] + " in the load's frame: a value or a function of time");
+      fields.push_back(Group(f, key));
+    }
+  }
+  return fields;
+}
+
+}  // namespace
+
 std::vector<FieldDescriptor> MakeNameOnlyFields(SpecSection section) {
   using S = ModelSpec;
-  if (section == SpecSection::kLoad)
-    return {Text("name", "Name", [](S& s, int i) -> std::string& { return s.loads[i].name; }, "load name")};
+  // SectionFields (spec_fields.cc) asks here for loads and controllers; loads have a full table.
+  if (section == SpecSection::kLoad) return MakeLoadFields();
   return {Text("name", "Name", [](S& s, int i) -> std::string& { return s.controllers[i].name; },
                "controller name")};
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/io/function_fields.h"
 #include "core/io/spec_field_tables.h"
 
 namespace flexdyn::io {
@@ -242,6 +243,10 @@ bool ParseFieldText(const FieldDescriptor& field, const std::string& text, Field
     case FieldKind::kVector3:
       *error = "a vector is edited component by component";
       return false;
+    case FieldKind::kLoadFunction:
+    case FieldKind::kTimeFunction:
+      *error = "a function of time is edited by its type and parameters";
+      return false;
   }
   return false;
 }
@@ -253,6 +258,8 @@ std::string FormatFieldValue(const FieldDescriptor& field, const FieldValue& val
   }
   if (const bool* b = std::get_if<bool>(&value)) return *b ? "true" : "false";
   if (const std::string* s = std::get_if<std::string>(&value)) return *s;
+  if (std::holds_alternative<LoadFunctionSpec>(value) || std::holds_alternative<TimeFunctionSpec>(value))
+    return FormatFunctionText(value);
   const Eigen::Vector3d& v = std::get<Eigen::Vector3d>(value);
   return WithUnit("[" + FormatNumber(v.x()) + ", " + FormatNumber(v.y()) + ", " +
                       FormatNumber(v.z()) + "]",

@@ -68,9 +68,17 @@ enum class FieldKind {
   kText,      ///< free text (names)
   kChoice,    ///< one of `choices` (or of the names `choices_from` lists)
   kVector3,   ///< three doubles with a unit dimension
+  /// A function of time: a load component or wheel torque (LoadFunctionSpec); `dimension` is
+  /// the unit of its value (N, N m). Parameters: core/io/function_fields.h.
+  kLoadFunction,
+  /// Prescribed motion of a hinge coordinate (TimeFunctionSpec); `dimension` rad or m.
+  kTimeFunction,
 };
 
-using FieldValue = std::variant<double, bool, std::string, Eigen::Vector3d>;
+/// A field's value; equality (the undo stack's no-op test) is exact, also for the functions
+/// (core/model/time_function_spec.h).
+using FieldValue =
+    std::variant<double, bool, std::string, Eigen::Vector3d, LoadFunctionSpec, TimeFunctionSpec>;
 
 struct FieldDescriptor {
   std::string key;    ///< path below the item as in the file: "mass", "q.position", "coordinates.x.rate"
@@ -100,12 +108,14 @@ std::vector<std::string> FieldChoices(const FieldDescriptor& field, const ModelS
 
 /// Parses text typed for a scalar field (kQuantity/kNumber/kInteger/kBool/kText/kChoice) the way
 /// the model-file reader parses the same key: units through ParseQuantity, then the range. On
-/// failure returns false with *error (and *hint) worded as the reader words it.
+/// failure returns false with *error (and *hint) worded as the reader words it. Vectors and
+/// functions are edited part by part (functions: core/io/function_fields.h) and return false.
 bool ParseFieldText(const FieldDescriptor& field, const std::string& text, FieldValue* value,
                     std::string* error, std::string* hint);
 /// Checks the range of a number (also each component of a vector is not range-checked).
 bool CheckFieldRange(const FieldDescriptor& field, double value_si, std::string* error);
-/// Display text of a value in SI with its unit ("350 kg m^2", "[0, 0, 1] m", "true").
+/// Display text of a value in SI with its unit ("350 kg m^2", "[0, 0, 1] m", "true"); a
+/// function as the model file writes it, SI numbers ("{type: step, time: 10, before: 0, after: 0.05}").
 std::string FormatFieldValue(const FieldDescriptor& field, const FieldValue& value);
 
 /// Hinge "type" as the file's shorthand would give the coordinate modes: "fixed", "free",

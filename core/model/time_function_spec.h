@@ -50,4 +50,24 @@ struct LoadFunctionSpec {
   SourceLoc loc;
 };
 
+/// Exact equality of the functions: the kind and every parameter compare with == (also those
+/// of the other kinds, which an editor keeps for switching back). `loc` says where the function
+/// was read, not what it is, and is not compared.
+inline bool operator==(const TimeFunctionSpec& a, const TimeFunctionSpec& b) {
+  return a.kind == b.kind && a.value0 == b.value0 && a.rate == b.rate &&
+         a.coefficients == b.coefficients && a.offset == b.offset && a.amplitude == b.amplitude &&
+         a.frequency == b.frequency && a.phase == b.phase && a.final_rate == b.final_rate &&
+         a.duration == b.duration && a.table_time == b.table_time && a.table_value == b.table_value;
+}
+inline bool operator!=(const TimeFunctionSpec& a, const TimeFunctionSpec& b) { return !(a == b); }
+
+/// As for TimeFunctionSpec: every parameter exactly, `loc` aside.
+inline bool operator==(const LoadFunctionSpec& a, const LoadFunctionSpec& b) {
+  return a.kind == b.kind && a.value == b.value && a.before == b.before && a.after == b.after &&
+         a.time == b.time && a.amplitude == b.amplitude && a.start == b.start &&
+         a.width == b.width && a.period == b.period && a.count == b.count &&
+         a.function == b.function;
+}
+inline bool operator!=(const LoadFunctionSpec& a, const LoadFunctionSpec& b) { return !(a == b); }
+
 }  // namespace flexdyn

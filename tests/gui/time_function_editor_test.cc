@@ -1,0 +1,321 @@
+// The function-of-time editor in the workbench's property form, driven by real widgets: a
+// prescribed sinusoid's amplitude typed with a unit, a wheel torque made inconsistent, a type
+// switched in the combo box, a polynomial typed as a list, a held arrow as one undo step, and
+// the load components. References: the model file's values (samples/gimballed_antenna.yaml,
+// reaction_wheel_bus.yaml, hub_appendage_loads.yaml), the core's evaluators (TimeFunction,
+// LoadFunction) at the preview's own sample times, and the constructors' messages.
+#include <QAbstractItemView>
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QScrollArea>
+#include <QStyleOptionSpinBox>
+#include <QUndoStack>
+#include <qwt_plot_curve.h>
+#include <stdexcept>
+
+#include "app/workbench/main_window.h"
+#include "core/io/units.h"
+#include "core/model/load_function.h"
+#include "core/model/time_function.h"
+#include "tests/gui/workbench_test_util.h"
+#include "widgets/model_tree.h"
+#include "widgets/property_form.h"
+#include "widgets/quantity_spin_box.h"
+#include "widgets/time_function_editor.h"
+#include "widgets/time_history_plot.h"
+
+using flexdyn::LoadFunction;
+using flexdyn::LoadFunctionSpec;
+using flexdyn::TimeFunction;
+using flexdyn::TimeFunctionSpec;
+using flexdyn::io::SpecItem;
+using flexdyn::io::SpecSection;
+using flexdyn::widgets::QuantitySpinBox;
+using flexdyn::widgets::TimeFunctionEditor;
+using flexdyn::workbench::MainWindow;
+namespace t = flexdyn::workbench::test;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// The preview's samples, each equal to the core's value at the sample's time.
+template <typename Eval>
+void ExpectPreviewIsTheCoreFunction(TimeFunctionEditor* editor, double t_end, Eval value) {
+  QVERIFY(editor->previewMessage().isEmpty());
+  QVERIFY(editor->preview()->isVisible());
+  QwtPlotCurve* curve = editor->preview()->seriesCurve(0);
+  QVERIFY(curve);
+  QVERIFY(curve->dataSize() >= 400);
+  QCOMPARE(curve->sample(0).x(), 0.0);
+  QCOMPARE(curve->sample(static_cast<int>(curve->dataSize()) - 1).x(), t_end);
+  for (size_t i = 0; i < curve->dataSize(); ++i) {
+    const QPointF p = curve->sample(static_cast<int>(i));
+    if (p.y() != value(p.x()))
+      QFAIL(qPrintable(QString("sample %1 at t = %2: %3, the core says %4")
+                           .arg(i).arg(p.x(), 0, 'g', 17).arg(p.y(), 0, 'g', 17)
+                           .arg(value(p.x()), 0, 'g', 17)));
+  }
+}
+
+std::string LoadFunctionMessage(const LoadFunctionSpec& spec) {
+  try {
+    LoadFunction f(spec);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+class TimeFunctionEditorTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<MainWindow> OpenSample(const QString& name) {
+    auto window = std::make_unique<MainWindow>(QString(), 0);
+    window->resize(1400, 1000);
+    window->show();
+    [&] { QVERIFY(QTest::qWaitForWindowExposed(window.get())); }();
+    QApplication::setActiveWindow(window.get());  // no window manager under Xvfb
+    window->document()->load(t::SamplePath(name), &diagnostics_);
+    window->showStartPage(false);
+    [&] { QVERIFY(t::WaitCompiled(window->document())); }();
+    return window;
+  }
+
+  void ClickTreeItem(MainWindow* w, const QString& text) {
+    QTreeWidget* tree = w->modelTree();
+    const QList<QTreeWidgetItem*> items = tree->findItems(text, Qt::MatchExactly | Qt::MatchRecursive);
+    QVERIFY(!items.isEmpty());
+    tree->scrollToItem(items.front());
+    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, tree->visualItemRect(items.front()).center());
+  }
+
+  // A new form shows its rows from the event loop (a layout shows added widgets queued).
+  TimeFunctionEditor* Editor(MainWindow* w, const std::string& key) {
+    auto* editor = qobject_cast<TimeFunctionEditor*>(w->propertyForm()->editorFor(key));
+    if (editor && !QTest::qWaitFor([editor] { return editor->isVisible(); }, 3000)) return nullptr;
+    return editor;
+  }
+
+  // Brings a widget inside the properties dock's scroll area into view.
+  void ShowInScrollArea(QWidget* widget) {
+    for (QWidget* p = widget->parentWidget(); p; p = p->parentWidget())
+      if (auto* area = qobject_cast<QScrollArea*>(p)) {
+        area->ensureWidgetVisible(widget, 10, 10);
+        return;
+      }
+  }
+
+  void TypeInto(QuantitySpinBox* box, const QString& text) {
+    ShowInScrollArea(box);
+    t::LineEditOf(box)->selectAll();
+    QTest::keyClicks(t::LineEditOf(box), text);
+    QTest::keyClick(t::LineEditOf(box), Qt::Key_Return);
+  }
+
+  // Picks `text` in a combo box's popup list with the keyboard (the popup ignores a mouse
+  // release that follows its opening within the double-click interval).
+  void ChooseInCombo(QComboBox* combo, const QString& text) {
+    ShowInScrollArea(combo);
+    const int row = combo->findText(text);
+    QVERIFY(row >= 0);
+    combo->showPopup();
+    QAbstractItemView* view = combo->view();
+    QVERIFY(QTest::qWaitForWindowExposed(view->window()));
+    view->setCurrentIndex(view->model()->index(row, 0));
+    QTest::keyClick(view, Qt::Key_Return);
+    QTRY_VERIFY(!view->isVisible());
+  }
+
+  void SavePicture(QWidget* widget, const QString& name) {
+    QTest::qWait(50);  // the layouts settle (rows shown, hidden plot's space given back)
+    const QString dir = t::ScratchDir("time_function_editor_" + name);
+    QVERIFY(widget->grab().save(dir + "/" + name + ".png"));
+  }
+
+  flexdyn::Diagnostics diagnostics_;
+
+ private slots:
+  void prescribedAmplitudeTypedWithUnitAndUndone() {
+    auto w = OpenSample("gimballed_antenna.yaml");
+    ClickTreeItem(w.get(), "elevation");
+    QCOMPARE(w->selectedItem(), (SpecItem{SpecSection::kHinge, 2}));
+    TimeFunctionEditor* editor = Editor(w.get(), "coordinates.theta1.prescribed");
+    QVERIFY(editor);
+    QCOMPARE(editor->typeBox()->currentText(), QString("sinusoid"));
+    QCOMPARE(editor->timeSpan(), 60.0);  // the model's t_end
+    QuantitySpinBox* amplitude = editor->parameterBox("amplitude");
+    QVERIFY(amplitude);
+    QCOMPARE(amplitude->value(), 20 * kDeg);
+    QCOMPARE(editor->parameterBox("frequency")->value(), 0.1 * M_PI);  // 0.05 Hz in rad/s
+    const TimeFunctionSpec& prescribed = w->document()->spec().hinges[2].coordinates[0].prescribed;
+    ExpectPreviewIsTheCoreFunction(editor, 60.0, [&](double t) { return TimeFunction(prescribed).Value(t); });
+    SavePicture(editor, "prescribed_sinusoid");
+    SavePicture(w->propertyForm(), "hinge_form");
+    ShowInScrollArea(editor->preview());
+    SavePicture(w.get(), "window");
+
+    TypeInto(amplitude, "5 deg");
+    const TimeFunctionSpec& edited = w->document()->spec().hinges[2].coordinates[0].prescribed;
+    QCOMPARE(edited.amplitude, 5 * kDeg);
+    double reader = 0;
+    std::string error, hint;
+    QVERIFY(flexdyn::io::ParseQuantity("5 deg", flexdyn::io::kAngle, &reader, &error, &hint));
+    QVERIFY2(edited.amplitude == reader, qPrintable(QString("%1 vs the reader's %2").arg(edited.amplitude, 0, 'g', 17).arg(reader, 0, 'g', 17)));
+    QCOMPARE(edited.frequency, 0.1 * M_PI);  // the other parameters are untouched
+    QCOMPARE(w->document()->undoStack()->count(), 1);
+    ExpectPreviewIsTheCoreFunction(editor, 60.0, [&](double t) { return TimeFunction(edited).Value(t); });
+    QVERIFY(editor->preview()->axisInterval(QwtPlot::yLeft).maxValue() < 10 * kDeg);  // rescaled
+
+    w->document()->undoStack()->undo();
+    const TimeFunctionSpec& undone = w->document()->spec().hinges[2].coordinates[0].prescribed;
+    QCOMPARE(undone.amplitude, 20 * kDeg);
+    QCOMPARE(Editor(w.get(), "coordinates.theta1.prescribed"), editor);  // refreshed in place
+    QCOMPARE(editor->parameterBox("amplitude"), amplitude);
+    QCOMPARE(amplitude->value(), 20 * kDeg);
+    ExpectPreviewIsTheCoreFunction(editor, 60.0, [&](double t) { return TimeFunction(undone).Value(t); });
+    QVERIFY(!w->document()->isDirty());
+  }
+
+  void inconsistentPulseShowsTheCoresMessage() {
+    auto w = OpenSample("reaction_wheel_bus.yaml");
+    ClickTreeItem(w.get(), "rw3");
+    TimeFunctionEditor* editor = Editor(w.get(), "torque");
+    QVERIFY(editor);
+    QCOMPARE(editor->typeBox()->currentText(), QString("pulse_train"));
+    QSignalSpy errors(w->propertyForm(), &flexdyn::widgets::PropertyForm::inputError);
+    // Width 50 s > period 40 s: the reader and LoadFunction reject it; the editor shows why.
+    TypeInto(editor->parameterBox("width"), "50 s");
+    const LoadFunctionSpec& torque = w->document()->spec().wheels[2].torque;
+    QCOMPARE(torque.width, 50.0);
+    const std::string message = LoadFunctionMessage(torque);
+    QVERIFY(!message.empty());
+    QCOMPARE(editor->previewMessage(), QString::fromStdString(message));
+    auto* label = editor->findChild<QLabel*>("message");
+    QVERIFY(label && label->isVisible());
+    QCOMPARE(label->text(), QString::fromStdString(message));
+    QVERIFY(!editor->preview()->isVisible());
+    SavePicture(editor, "inconsistent_pulse");
+    QVERIFY(t::WaitCompiled(w->document()));
+    QVERIFY(w->document()->hasErrors());  // the compiler says the same
+    bool same = false;
+    for (const flexdyn::Diagnostic& d : w->document()->diagnostics().items())
+      same = same || d.message == message;
+    QVERIFY(same);
+    // A typed value the reader rejects by range: not applied.
+    TypeInto(editor->parameterBox("width"), "-1 s");
+    QVERIFY(!errors.isEmpty());
+    QCOMPARE(w->document()->spec().wheels[2].torque.width, 50.0);
+
+    w->document()->undoStack()->undo();
+    QVERIFY(editor->previewMessage().isEmpty());
+    QVERIFY(!label->isVisible());
+    const LoadFunctionSpec& restored = w->document()->spec().wheels[2].torque;
+    QCOMPARE(restored.width, 15.0);
+    ExpectPreviewIsTheCoreFunction(editor, 120.0, [&](double t) { return LoadFunction(restored).Value(t); });
+  }
+
+  void typeSwitchAndListText() {
+    auto w = OpenSample("reaction_wheel_bus.yaml");
+    ClickTreeItem(w.get(), "rw4");  // torque: 0.01 N m, a constant
+    TimeFunctionEditor* editor = Editor(w.get(), "torque");
+    QVERIFY(editor);
+    QCOMPARE(editor->typeBox()->currentText(), QString("constant"));
+    QVERIFY(!editor->preview()->isVisible());  // nothing to see in a constant
+    ChooseInCombo(editor->typeBox(), "polynomial");
+    const LoadFunctionSpec& torque = w->document()->spec().wheels[3].torque;
+    QCOMPARE(torque.kind, LoadFunctionSpec::Kind::kTimeFunction);
+    QCOMPARE(torque.function.kind, TimeFunctionSpec::Kind::kPolynomial);
+    QCOMPARE(torque.function.coefficients, std::vector<double>{0.0});
+    QCOMPARE(w->document()->undoStack()->count(), 1);
+    QLineEdit* list = editor->listEdit();
+    QVERIFY(list);
+    QCOMPARE(list->text(), QString("0"));
+    // c1 is in N m/s: "1 N m" for it is what the reader rejects.
+    QSignalSpy errors(editor, &TimeFunctionEditor::inputError);
+    ShowInScrollArea(list);
+    list->selectAll();
+    QTest::keyClicks(list, "0.01, 1 N m");
+    QTest::keyClick(list, Qt::Key_Return);
+    QVERIFY(!errors.isEmpty());
+    QVERIFY(errors.last().at(0).toString().startsWith("c1: "));
+    QCOMPARE(w->document()->spec().wheels[3].torque.function.coefficients, std::vector<double>{0.0});
+    list->selectAll();
+    QTest::keyClicks(list, "0.01, -0.5 N m/min");
+    QTest::keyClick(list, Qt::Key_Return);
+    const LoadFunctionSpec& edited = w->document()->spec().wheels[3].torque;
+    QCOMPARE(edited.function.coefficients, (std::vector<double>{0.01, -0.5 / 60.0}));
+    QCOMPARE(errors.last().at(0).toString(), QString());
+    QCOMPARE(w->document()->undoStack()->count(), 2);
+    ExpectPreviewIsTheCoreFunction(editor, 120.0, [&](double t) { return LoadFunction(edited).Value(t); });
+    SavePicture(editor, "polynomial_torque");
+    // Undo the list, then the type: the rows follow.
+    w->document()->undoStack()->undo();
+    QCOMPARE(list->text(), QString("0"));
+    w->document()->undoStack()->undo();
+    QCOMPARE(w->document()->spec().wheels[3].torque.kind, LoadFunctionSpec::Kind::kConstant);
+    QCOMPARE(editor->typeBox()->currentText(), QString("constant"));
+    QVERIFY(editor->listEdit() == nullptr);
+    QCOMPARE(editor->parameterBox("value")->value(), 0.01);
+  }
+
+  void heldArrowIsOneUndoStep() {
+    auto w = OpenSample("gimballed_antenna.yaml");
+    ClickTreeItem(w.get(), "azimuth");
+    TimeFunctionEditor* editor = Editor(w.get(), "coordinates.theta3.prescribed");
+    QVERIFY(editor);
+    QCOMPARE(editor->typeBox()->currentText(), QString("spin_up"));
+    QuantitySpinBox* duration = editor->parameterBox("duration");
+    ShowInScrollArea(duration);
+    QStyleOptionSpinBox option;
+    option.initFrom(duration);
+    option.subControls = QStyle::SC_SpinBoxUp;
+    const QRect up = duration->style()->subControlRect(QStyle::CC_SpinBox, &option, QStyle::SC_SpinBoxUp, duration);
+    QTest::mousePress(duration, Qt::LeftButton, {}, up.center());
+    QTest::qWait(900);  // the arrow auto-repeats while held
+    QTest::mouseRelease(duration, Qt::LeftButton, {}, up.center());
+    const TimeFunctionSpec& spun = w->document()->spec().hinges[1].coordinates[2].prescribed;
+    QVERIFY2(spun.duration > 20.0 + 2.0, qPrintable(QString("duration %1: too few repeats").arg(spun.duration)));
+    QCOMPARE(w->document()->undoStack()->count(), 1);
+    ExpectPreviewIsTheCoreFunction(editor, 60.0, [&](double t) { return TimeFunction(spun).Value(t); });
+    w->document()->undoStack()->undo();
+    QCOMPARE(w->document()->spec().hinges[1].coordinates[2].prescribed.duration, 20.0);
+  }
+
+  void loadComponentsAreEditable() {
+    auto w = OpenSample("hub_appendage_loads.yaml");
+    ClickTreeItem(w.get(), "hub_kick");
+    QCOMPARE(w->selectedItem(), (SpecItem{SpecSection::kLoad, 0}));
+    auto* frame = qobject_cast<QComboBox*>(w->propertyForm()->editorFor("frame"));
+    QVERIFY(frame);
+    QCOMPARE(frame->currentText(), QString("inertial"));
+    auto* sensor = qobject_cast<QComboBox*>(w->propertyForm()->editorFor("sensor"));
+    QVERIFY(sensor);
+    QCOMPARE(sensor->currentText(), QString("hub_imu"));
+    for (const char* key : {"force[x]", "force[y]", "force[z]", "torque[x]", "torque[y]"}) {
+      TimeFunctionEditor* e = Editor(w.get(), key);
+      QVERIFY2(e, key);
+      QCOMPARE(e->typeBox()->currentText(), QString("constant"));
+    }
+    TimeFunctionEditor* kick = Editor(w.get(), "torque[z]");
+    QVERIFY(kick);
+    QCOMPARE(kick->typeBox()->currentText(), QString("pulse_train"));
+    QCOMPARE(kick->parameterBox("amplitude")->value(), 2.0);
+    TypeInto(kick->parameterBox("amplitude"), "3.5");
+    const LoadFunctionSpec& torque = w->document()->spec().loads[0].torque[2];
+    QCOMPARE(torque.amplitude, 3.5);
+    ExpectPreviewIsTheCoreFunction(kick, w->document()->spec().simulation.t_end,
+                                   [&](double t) { return LoadFunction(torque).Value(t); });
+    SavePicture(w->propertyForm(), "load_form");
+    ChooseInCombo(frame, "body");
+    QCOMPARE(w->document()->spec().loads[0].frame, flexdyn::LoadSpec::Frame::kBody);
+    QCOMPARE(w->document()->undoStack()->count(), 2);
+  }
+};
+
+FLEXDYN_WORKBENCH_TEST_MAIN(TimeFunctionEditorTest)
+#include "time_function_editor_test.moc"
