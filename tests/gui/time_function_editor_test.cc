@@ -101,8 +101,10 @@ class TimeFunctionEditorTest : public QObject {
     return editor;
   }
 
-  // Brings a widget inside the properties dock's scroll area into view.
+  // Brings a widget inside the properties dock's scroll area into view, once the layouts have
+  // placed it (new rows are laid out from the event loop).
   void ShowInScrollArea(QWidget* widget) {
+    QTest::qWait(20);
     for (QWidget* p = widget->parentWidget(); p; p = p->parentWidget())
       if (auto* area = qobject_cast<QScrollArea*>(p)) {
         area->ensureWidgetVisible(widget, 10, 10);
