@@ -1,6 +1,8 @@
 #include "widgets/model_tree.h"
 
+#include <QContextMenuEvent>
 #include <QHeaderView>
+#include <QMenu>
 #include <QSignalBlocker>
 
 namespace flexdyn::widgets {
@@ -106,6 +108,24 @@ void ModelTree::selectItem(const io::SpecItem& target) {
     scrollToItem(item);
   }
   updating_ = false;
+}
+
+void ModelTree::contextMenuEvent(QContextMenuEvent* event) {
+  QTreeWidgetItem* item = itemAt(event->pos());
+  if (!item || !item->data(0, kSectionRole).isValid()) return;
+  const io::SpecItem target{static_cast<io::SpecSection>(item->data(0, kSectionRole).toInt()),
+                            item->data(0, kIndexRole).toInt()};
+  if (target.index < 0) return;  // the model, simulation, environment
+  QMenu menu;
+  auto request = [this, target](const QString& action) { emit itemActionRequested(target, action); };
+  if (target.section == io::SpecSection::kBody) {
+    menu.addAction("Add sensor", this, [request] { request("sensor"); });
+    menu.addAction("Add momentum wheel", this, [request] { request("wheel"); });
+    menu.addAction("Add 3-D shape", this, [request] { request("shape"); });
+    menu.addSeparator();
+  }
+  menu.addAction("Delete", this, [request] { request("delete"); });
+  menu.exec(event->globalPos());
 }
 
 void ModelTree::clearItemSelection() {

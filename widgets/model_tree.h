@@ -19,6 +19,11 @@ class ModelTree : public QTreeWidget {
 
  signals:
   void itemSelected(const io::SpecItem& item);
+  /// Context-menu requests: "delete", or "sensor"/"wheel"/"shape" on a body.
+  void itemActionRequested(const io::SpecItem& item, const QString& action);
+
+ protected:
+  void contextMenuEvent(QContextMenuEvent* event) override;
 
  private:
   QTreeWidgetItem* find(const io::SpecItem& item) const;

@@ -51,8 +51,7 @@ void PropertyForm::clearItem() {
   has_item_ = false;
   fields_.clear();
   editors_.clear();
-  delete body_;
-  body_ = nullptr;
+  discardBody();
   title_->clear();
   messages_->hide();
 }
@@ -168,8 +167,18 @@ QWidget* PropertyForm::makeEditor(const io::FieldDescriptor& field, const ModelS
   return editor;
 }
 
+void PropertyForm::discardBody() {
+  // Later, not now: the edit that caused the rebuild may still be inside an editor's event
+  // handler (a combo box emitting activated()).
+  if (!body_) return;
+  layout_->removeWidget(body_);
+  body_->hide();
+  body_->deleteLater();
+  body_ = nullptr;
+}
+
 void PropertyForm::rebuild(const ModelSpec& spec) {
-  delete body_;
+  discardBody();
   body_ = new QWidget(this);
   auto* body_layout = new QVBoxLayout(body_);
   body_layout->setContentsMargins(0, 0, 0, 0);
@@ -198,7 +207,7 @@ void PropertyForm::rebuild(const ModelSpec& spec) {
     const QString unit = UnitLabel(*f);
     if (!unit.isEmpty()) {
       auto* label = new QLabel(unit);
-      label->setMinimumWidth(60);
+      label->setMinimumWidth(75);
       h->addWidget(label);
     }
     auto* label = new QLabel(QString::fromStdString(f->label));

@@ -40,6 +40,7 @@ class PropertyForm : public QWidget {
 
  private:
   void rebuild(const ModelSpec& spec);
+  void discardBody();
   void refresh(const ModelSpec& spec);
   QWidget* makeEditor(const io::FieldDescriptor& field, const ModelSpec& spec);
   std::vector<const io::FieldDescriptor*> applicableFields(const ModelSpec& spec) const;

@@ -18,7 +18,7 @@ int NextSession() {
 
 QuantitySpinBox::QuantitySpinBox(const io::FieldDescriptor* field, bool check_range, QWidget* parent)
     : QDoubleSpinBox(parent), field_(field), check_range_(check_range) {
-  setDecimals(15);
+  setDecimals(300);  // QDoubleSpinBox rounds setValue() to `decimals`: keep tiny values (1e-20) exact
   const double big = std::numeric_limits<double>::max();
   setRange(check_range && field->min ? *field->min : -big, check_range && field->max ? *field->max : big);
   setKeyboardTracking(false);

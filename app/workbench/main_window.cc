@@ -108,6 +108,13 @@ void MainWindow::createDocks() {
   properties->raise();
 
   connect(tree_, &widgets::ModelTree::itemSelected, this, [this](const SpecItem& item) { select(item); });
+  connect(tree_, &widgets::ModelTree::itemActionRequested, this, [this](const SpecItem& item, const QString& action) {
+    if (action == "delete") return graph_edits_->deleteItem(item, true);
+    const QString body = QString::fromStdString(io::ItemName(document_->spec(), item));
+    if (action == "sensor") graph_edits_->addSensor(body);
+    if (action == "wheel") graph_edits_->addWheel(body);
+    if (action == "shape") graph_edits_->addShape(body);
+  });
   connect(form_, &widgets::PropertyForm::fieldEdited, this, &MainWindow::onFieldEdited);
   connect(form_, &widgets::PropertyForm::inputError, this, [this](const QString& m) {
     if (!m.isEmpty()) statusBar()->showMessage(m, 8000);

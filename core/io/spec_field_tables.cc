@@ -379,8 +379,6 @@ std::vector<FieldDescriptor> MakeWheelFields() {
   return fields;
 }
 
-namespace {
-
 // The loads section (docs/model-format.md "loads"): a force and a torque at a sensor point,
 // each component a value or a function of time.
 std::vector<FieldDescriptor> MakeLoadFields() {
@@ -414,12 +412,8 @@ std::vector<FieldDescriptor> MakeLoadFields() {
   return fields;
 }
 
-}  // namespace
-
-std::vector<FieldDescriptor> MakeNameOnlyFields(SpecSection section) {
+std::vector<FieldDescriptor> MakeControllerFields() {
   using S = ModelSpec;
-  // SectionFields (spec_fields.cc) asks here for loads and controllers; loads have a full table.
-  if (section == SpecSection::kLoad) return MakeLoadFields();
   return {Text("name", "Name", [](S& s, int i) -> std::string& { return s.controllers[i].name; },
                "controller name")};
 }

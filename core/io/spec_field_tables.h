@@ -17,7 +17,8 @@ std::vector<FieldDescriptor> MakeWheelFields();
 /// fields MakeBodyFields appends.
 std::vector<FieldDescriptor> MakeGeometryFields();
 void AppendFlexibleBodyFields(std::vector<FieldDescriptor>* fields);
-/// Sections edited by name only so far (loads, controllers).
-std::vector<FieldDescriptor> MakeNameOnlyFields(SpecSection section);
+std::vector<FieldDescriptor> MakeLoadFields();
+/// Controllers are edited by name only so far (their blocks in the model file).
+std::vector<FieldDescriptor> MakeControllerFields();
 
 }  // namespace flexdyn::io

@@ -135,9 +135,8 @@ const std::vector<FieldDescriptor>& SectionFields(SpecSection section) {
   static const std::vector<FieldDescriptor> kHinge = MakeHingeFields();
   static const std::vector<FieldDescriptor> kSensor = MakeSensorFields();
   static const std::vector<FieldDescriptor> kWheel = MakeWheelFields();
-  static const std::vector<FieldDescriptor> kLoad = MakeNameOnlyFields(SpecSection::kLoad);
-  static const std::vector<FieldDescriptor> kController =
-      MakeNameOnlyFields(SpecSection::kController);
+  static const std::vector<FieldDescriptor> kLoad = MakeLoadFields();
+  static const std::vector<FieldDescriptor> kController = MakeControllerFields();
   static const std::vector<FieldDescriptor> kGeometry = MakeGeometryFields();
   switch (section) {
     case SpecSection::kModel: return kModel;

@@ -4,6 +4,7 @@
 // offending field. References: the model file's values (samples/dual_spin_damper.yaml), the
 // io::ParseQuantity message for the same text, and the undo stack's counts.
 #include <QLineEdit>
+#include <QMenu>
 #include <QMessageBox>
 #include <QStyleOptionSpinBox>
 #include <QUndoStack>
@@ -150,6 +151,36 @@ class WorkbenchEditTest : public QObject {
     QCOMPARE(flexdyn::io::FormatModelText(w->document()->spec()), before);
     QVERIFY(t::WaitCompiled(w->document()));
     QVERIFY(!w->document()->hasErrors());
+  }
+
+  // The model tree's context menu: add a 3-D shape to a body, edit it, undo.
+  void treeContextMenuAddsAShape() {
+    auto w = OpenSample("dual_spin_damper.yaml");
+    QTreeWidget* tree = w->modelTree();
+    const auto items = tree->findItems("damper", Qt::MatchExactly | Qt::MatchRecursive);
+    QVERIFY(!items.isEmpty());
+    QTimer::singleShot(0, [] {
+      QTest::qWaitFor([] { return QApplication::activePopupWidget() != nullptr; }, 3000);
+      auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+      if (!menu) return;
+      for (QAction* a : menu->actions())
+        if (a->text() == "Add 3-D shape") a->trigger();
+      menu->close();
+    });
+    const QPoint at = tree->visualItemRect(items.front()).center();
+    QContextMenuEvent event(QContextMenuEvent::Mouse, at, tree->viewport()->mapToGlobal(at));
+    QApplication::sendEvent(tree->viewport(), &event);
+    QCOMPARE(w->document()->spec().bodies[1].geometry.size(), size_t(1));
+    QCOMPARE(w->selectedItem().section, SpecSection::kGeometry);
+    auto* radius_box = Box(w.get(), "opacity");
+    QVERIFY(radius_box);
+    t::LineEditOf(radius_box)->selectAll();
+    QTest::keyClicks(t::LineEditOf(radius_box), "0.5");
+    QTest::keyClick(t::LineEditOf(radius_box), Qt::Key_Return);
+    QCOMPARE(w->document()->spec().bodies[1].geometry[0].opacity, 0.5);
+    w->document()->undoStack()->undo();
+    w->document()->undoStack()->undo();
+    QVERIFY(w->document()->spec().bodies[1].geometry.empty());
   }
 
   void diagnosticClickSelectsTheField() {
