@@ -19,7 +19,7 @@ const Group kGroups[] = {
     {io::SpecSection::kBody, "Bodies"},         {io::SpecSection::kHinge, "Hinges"},
     {io::SpecSection::kSensor, "Sensors"},      {io::SpecSection::kWheel, "Wheels"},
     {io::SpecSection::kLoad, "Loads"},          {io::SpecSection::kController, "Controllers"},
-    {io::SpecSection::kGeometry, "Geometry"},
+    {io::SpecSection::kSurface, "Surfaces"},     {io::SpecSection::kGeometry, "Geometry"},
 };
 
 }  // namespace

@@ -156,6 +156,7 @@ std::vector<FieldDescriptor> MakeEnvironmentFields() {
     }
     fields.push_back(std::move(f));
   }
+  AppendEnvironmentForceFields(&fields);
   return fields;
 }
 
@@ -305,7 +306,7 @@ std::vector<FieldDescriptor> MakeHingeFields() {
 
 std::vector<FieldDescriptor> MakeSensorFields() {
   using S = ModelSpec;
-  return {
+  std::vector<FieldDescriptor> fields = {
       Text("name", "Name", [](S& s, int i) -> std::string& { return s.sensors[i].name; },
            "unique sensor name (used in column names and by loads)"),
       NameRef("body", "Body", SpecSection::kBody, false,
@@ -315,6 +316,8 @@ std::vector<FieldDescriptor> MakeSensorFields() {
              "undeformed position of the point from the body reference point, in B"),
       Misalignment("misalignment", [](S& s, int i) -> Eigen::Matrix3d& { return s.sensors[i].point.R_BP0; }),
   };
+  AppendSensorPointFields(&fields);
+  return fields;
 }
 
 std::vector<FieldDescriptor> MakeWheelFields() {

@@ -17,6 +17,11 @@ std::vector<FieldDescriptor> MakeWheelFields();
 /// fields MakeBodyFields appends.
 std::vector<FieldDescriptor> MakeGeometryFields();
 void AppendFlexibleBodyFields(std::vector<FieldDescriptor>* fields);
+/// core/io/spec_field_tables_environment.cc: surfaces, the sensors' relative and FE fields, solar
+/// pressure and atmosphere.
+std::vector<FieldDescriptor> MakeSurfaceFields();
+void AppendSensorPointFields(std::vector<FieldDescriptor>* fields);
+void AppendEnvironmentForceFields(std::vector<FieldDescriptor>* fields);
 std::vector<FieldDescriptor> MakeLoadFields();
 /// Controllers are edited by name only so far (their blocks in the model file).
 std::vector<FieldDescriptor> MakeControllerFields();

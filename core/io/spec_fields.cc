@@ -36,6 +36,7 @@ std::string SectionKey(SpecSection section) {
     case SpecSection::kLoad: return "loads";
     case SpecSection::kController: return "controllers";
     case SpecSection::kGeometry: return "geometry";
+    case SpecSection::kSurface: return "surfaces";
   }
   return "";
 }
@@ -48,6 +49,7 @@ int SectionSize(const ModelSpec& spec, SpecSection section) {
     case SpecSection::kWheel: return static_cast<int>(spec.wheels.size());
     case SpecSection::kLoad: return static_cast<int>(spec.loads.size());
     case SpecSection::kController: return static_cast<int>(spec.controllers.size());
+    case SpecSection::kSurface: return static_cast<int>(spec.surfaces.size());
     case SpecSection::kGeometry: {
       int n = 0;
       for (const BodySpec& b : spec.bodies) n += static_cast<int>(b.geometry.size());
@@ -67,6 +69,7 @@ std::string ItemName(const ModelSpec& spec, const SpecItem& item) {
     case SpecSection::kWheel: return spec.wheels[i].name;
     case SpecSection::kLoad: return spec.loads[i].name;
     case SpecSection::kController: return spec.controllers[i].name;
+    case SpecSection::kSurface: return spec.surfaces[i].name;
     default: return SectionKey(item.section);
   }
 }
@@ -87,7 +90,7 @@ bool ResolveFieldPath(const ModelSpec& spec, const std::string& path, SpecItem* 
   static const SpecSection kSections[] = {
       SpecSection::kSimulation, SpecSection::kEnvironment, SpecSection::kBody,
       SpecSection::kHinge, SpecSection::kSensor, SpecSection::kWheel, SpecSection::kLoad,
-      SpecSection::kController};
+      SpecSection::kController, SpecSection::kSurface};
   for (SpecSection section : kSections) {
     const std::string head = SectionKey(section);
     if (path.compare(0, head.size(), head) != 0) continue;
@@ -138,6 +141,7 @@ const std::vector<FieldDescriptor>& SectionFields(SpecSection section) {
   static const std::vector<FieldDescriptor> kLoad = MakeLoadFields();
   static const std::vector<FieldDescriptor> kController = MakeControllerFields();
   static const std::vector<FieldDescriptor> kGeometry = MakeGeometryFields();
+  static const std::vector<FieldDescriptor> kSurface = MakeSurfaceFields();
   switch (section) {
     case SpecSection::kModel: return kModel;
     case SpecSection::kSimulation: return kSimulation;
@@ -149,6 +153,7 @@ const std::vector<FieldDescriptor>& SectionFields(SpecSection section) {
     case SpecSection::kLoad: return kLoad;
     case SpecSection::kController: return kController;
     case SpecSection::kGeometry: return kGeometry;
+    case SpecSection::kSurface: return kSurface;
   }
   return kModel;
 }
@@ -162,6 +167,7 @@ const FieldDescriptor* FindField(SpecSection section, const std::string& key) {
 std::vector<std::string> FieldChoices(const FieldDescriptor& field, const ModelSpec& spec) {
   if (!field.choices_from) return field.choices;
   std::vector<std::string> names;
+  if (field.choices_include_none) names.push_back("");
   if (field.choices_include_inertial) names.push_back(kInertialBodyName);
   const int n = SectionSize(spec, *field.choices_from);
   for (int i = 0; i < n; ++i) names.push_back(ItemName(spec, {*field.choices_from, i}));

@@ -30,6 +30,7 @@ enum class SpecSection {
   kLoad,         ///< loads[i]
   kController,   ///< controllers[i]
   kGeometry,     ///< one shape of bodies[b].geometry, numbered over all bodies in order
+  kSurface,      ///< surfaces[i]
 };
 
 /// One item of a spec: a section and, for the lists, the 0-based index (-1 for singletons).
@@ -92,6 +93,7 @@ struct FieldDescriptor {
   /// kChoice: names of the items of this section instead (plus "inertial" for hinge points).
   std::optional<SpecSection> choices_from;
   bool choices_include_inertial = false;
+  bool choices_include_none = false;  ///< "" (no reference) is a choice too
   std::string help;   ///< one line, from docs/model-format.md
   std::function<FieldValue(const ModelSpec&, int index)> get;
   std::function<void(ModelSpec*, int index, const FieldValue&)> set;

@@ -40,6 +40,7 @@ std::string* NameOf(ModelSpec* spec, const SpecItem& item) {
     case SpecSection::kWheel: return &spec->wheels[i].name;
     case SpecSection::kLoad: return &spec->loads[i].name;
     case SpecSection::kController: return &spec->controllers[i].name;
+    case SpecSection::kSurface: return &spec->surfaces[i].name;
     default: return nullptr;
   }
 }
@@ -148,7 +149,7 @@ std::vector<std::string> RemoveItem(ModelSpec* spec, const SpecItem& item) {
   std::vector<SpecItem> all = DependentItems(*spec, item);
   all.insert(all.begin(), item);
   std::vector<std::string> removed;
-  std::set<int> bodies, hinges, sensors, wheels, loads, controllers;
+  std::set<int> bodies, hinges, sensors, wheels, loads, controllers, surfaces;
   std::set<std::string> sensor_names;
   for (const SpecItem& it : all) {
     removed.push_back(io::ItemPath(*spec, it));
@@ -165,6 +166,7 @@ std::vector<std::string> RemoveItem(ModelSpec* spec, const SpecItem& item) {
       case SpecSection::kWheel: wheels.insert(it.index); break;
       case SpecSection::kLoad: loads.insert(it.index); break;
       case SpecSection::kController: controllers.insert(it.index); break;
+      case SpecSection::kSurface: surfaces.insert(it.index); break;
       default: break;
     }
   }
@@ -181,6 +183,7 @@ std::vector<std::string> RemoveItem(ModelSpec* spec, const SpecItem& item) {
   EraseIndices(&spec->wheels, wheels);
   EraseIndices(&spec->loads, loads);
   EraseIndices(&spec->controllers, controllers);
+  EraseIndices(&spec->surfaces, surfaces);
   return removed;
 }
 

@@ -89,10 +89,14 @@ TEST(SpecFields, EveryKeyIsDocumented) {
   doc << in.rdbuf();
   for (SpecSection section : {SpecSection::kModel, SpecSection::kSimulation, SpecSection::kEnvironment,
                               SpecSection::kBody, SpecSection::kHinge, SpecSection::kSensor,
-                              SpecSection::kWheel, SpecSection::kLoad}) {
+                              SpecSection::kWheel, SpecSection::kLoad, SpecSection::kSurface,
+                              SpecSection::kGeometry}) {
     for (const FieldDescriptor& f : SectionFields(section)) {
       const std::string head = f.key.substr(0, f.key.find_first_of(".["));
-      EXPECT_NE(doc.str().find("`" + head + "`"), std::string::npos) << f.key;
+      // As `key` in a table, or as `key: ...` in an example cell.
+      EXPECT_TRUE(doc.str().find("`" + head + "`") != std::string::npos ||
+                  doc.str().find("`" + head + ":") != std::string::npos)
+          << f.key;
       EXPECT_FALSE(f.help.empty()) << f.key;
       EXPECT_FALSE(f.label.empty()) << f.key;
     }
