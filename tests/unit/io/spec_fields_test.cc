@@ -57,11 +57,21 @@ TEST(SpecFields, TypedTextIsConvertedLikeTheReader) {
 // model text (the writer sees it) and the file read back holds the value: the descriptor
 // addresses what the file stores.
 TEST(SpecFields, SettersReachTheFile) {
-  const ModelSpec base = Sample("three_axis_slew.yaml");
+  ModelSpec base = Sample("three_axis_slew.yaml");
+  SurfaceSpec plate;  // the sample has no surfaces, solar pressure or atmosphere: add them
+  plate.name = "plate";
+  plate.sensor = "st";
+  plate.area = 2.0;
+  plate.specular = 0.2;
+  base.surfaces.push_back(plate);
+  base.environment.solar_pressure = SolarPressureSpec{};
+  base.environment.atmosphere = AtmosphereSpec{};
+  base.environment.atmosphere->density0 = 1e-12;
   const std::string base_text = FormatModelText(base);
   int checked = 0;
   for (SpecSection section : {SpecSection::kSimulation, SpecSection::kEnvironment, SpecSection::kBody,
-                              SpecSection::kHinge, SpecSection::kSensor, SpecSection::kWheel}) {
+                              SpecSection::kHinge, SpecSection::kSensor, SpecSection::kWheel,
+                              SpecSection::kSurface}) {
     for (const FieldDescriptor& f : SectionFields(section)) {
       if (f.kind != FieldKind::kQuantity && f.kind != FieldKind::kNumber) continue;
       const int index = section == SpecSection::kSimulation || section == SpecSection::kEnvironment ? -1 : 0;
