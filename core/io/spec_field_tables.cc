@@ -193,6 +193,12 @@ std::vector<FieldDescriptor> MakeBodyFields() {
 
 namespace {
 
+bool IsFeBody(const ModelSpec& spec, const std::string& name) {
+  for (const BodySpec& b : spec.bodies)
+    if (b.name == name) return b.flexible && b.flexible->source == FlexibleSpec::Source::kFiniteElement;
+  return false;
+}
+
 std::vector<FieldDescriptor> HingePointFields(const std::string& side) {
   using S = ModelSpec;
   const bool p = side == "p";
@@ -209,6 +215,16 @@ std::vector<FieldDescriptor> HingePointFields(const std::string& side) {
   fields.push_back(Misalignment(side + ".misalignment",
                                 p ? RefFn<Eigen::Matrix3d>([](S& s, int i) -> Eigen::Matrix3d& { return s.hinges[i].p.R_BP0; })
                                   : RefFn<Eigen::Matrix3d>([](S& s, int i) -> Eigen::Matrix3d& { return s.hinges[i].q.R_BP0; })));
+  FieldDescriptor fe_node = Quantity(side + ".fe_node", "FE node", kDimensionless, nullptr,
+                                     "FE bodies: take h and sigma from that node's mode-shape rows (-1 = none)");
+  fe_node.kind = FieldKind::kInteger;
+  fe_node.min = -1.0;
+  fe_node.get = [p](const S& s, int i) { return FieldValue(double((p ? s.hinges[i].p : s.hinges[i].q).fe_node)); };
+  fe_node.set = [p](S* s, int i, const FieldValue& v) {
+    (p ? s->hinges[i].p : s->hinges[i].q).fe_node = static_cast<int>(std::get<double>(v));
+  };
+  fe_node.applies = [p](const S& s, int i) { return IsFeBody(s, (p ? s.hinges[i].p : s.hinges[i].q).body); };
+  fields.push_back(fe_node);
   for (FieldDescriptor& f : fields) f.group = side + " point";
   return fields;
 }
@@ -270,6 +286,30 @@ std::vector<FieldDescriptor> CoordinateFields(int k) {
       "prescribed: the coordinate as a function of time (its rate and acceleration follow)");
   prescribed.applies = [coord](const S& s, int i) { return coord(s, i).mode == CoordinateMode::kPrescribed; };
   fields.push_back(prescribed);
+  // The servo of a commanded coordinate (docs/model-format.md "Commanded coordinates").
+  auto commanded = [&](const std::string& key, const std::string& label, Dimension dim,
+                       double CommandedSpec::*member, const std::string& help) {
+    FieldDescriptor f = Quantity(base + key, label, dim, nullptr, help);
+    f.get = [k, member](const S& s, int i) { return FieldValue(s.hinges[i].coordinates[k].commanded.*member); };
+    f.set = [k, member](S* s, int i, const FieldValue& v) {
+      s->hinges[i].coordinates[k].commanded.*member = std::get<double>(v);
+    };
+    f.min = 0.0;
+    f.applies = [coord](const S& s, int i) { return coord(s, i).mode == CoordinateMode::kCommanded; };
+    return f;
+  };
+  FieldDescriptor command = Choice(base + "command", "Command", {"rate", "acceleration"},
+                                   [k](const S& s, int i) { return static_cast<int>(s.hinges[i].coordinates[k].commanded.kind); },
+                                   [k](S* s, int i, int m) { s->hinges[i].coordinates[k].commanded.kind = CommandedSpec::Kind(m); },
+                                   "what the controller commands: the rate (through a servo) or the acceleration");
+  command.applies = [coord](const S& s, int i) { return coord(s, i).mode == CoordinateMode::kCommanded; };
+  fields.push_back(command);
+  fields.push_back(commanded("servo_time_constant", "Servo time constant", kTime, &CommandedSpec::servo_time_constant,
+                             "time constant of the rate servo"));
+  fields.push_back(commanded("rate_limit", "Rate limit", rate_dim, &CommandedSpec::rate_limit,
+                             "the rate command is clamped to +-rate_limit; 0 = none"));
+  fields.push_back(commanded("acceleration_limit", "Acceleration limit", rate_dim / kTime,
+                             &CommandedSpec::acceleration_limit, "the target acceleration is clamped; 0 = none"));
   for (FieldDescriptor& f : fields) f.group = name;
   return fields;
 }
