@@ -75,24 +75,10 @@ class TimeFunctionEditorTest : public QObject {
 
  private:
   std::unique_ptr<MainWindow> OpenSample(const QString& name) {
-    auto window = std::make_unique<MainWindow>(QString(), 0);
-    window->resize(1400, 1000);
-    window->show();
-    [&] { QVERIFY(QTest::qWaitForWindowExposed(window.get())); }();
-    QApplication::setActiveWindow(window.get());  // no window manager under Xvfb
-    window->document()->load(t::SamplePath(name), &diagnostics_);
-    window->showStartPage(false);
-    [&] { QVERIFY(t::WaitCompiled(window->document())); }();
-    return window;
+    return t::OpenSampleWindow(name, QSize(1400, 1000));
   }
 
-  void ClickTreeItem(MainWindow* w, const QString& text) {
-    QTreeWidget* tree = w->modelTree();
-    const QList<QTreeWidgetItem*> items = tree->findItems(text, Qt::MatchExactly | Qt::MatchRecursive);
-    QVERIFY(!items.isEmpty());
-    tree->scrollToItem(items.front());
-    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, tree->visualItemRect(items.front()).center());
-  }
+  void ClickTreeItem(MainWindow* w, const QString& text) { QVERIFY(t::ClickTreeItem(w, text)); }
 
   // A new form shows its rows from the event loop (a layout shows added widgets queued).
   TimeFunctionEditor* Editor(MainWindow* w, const std::string& key) {
@@ -139,11 +125,11 @@ class TimeFunctionEditorTest : public QObject {
     QVERIFY(widget->grab().save(dir + "/" + name + ".png"));
   }
 
-  flexdyn::Diagnostics diagnostics_;
 
  private slots:
   void prescribedAmplitudeTypedWithUnitAndUndone() {
     auto w = OpenSample("gimballed_antenna.yaml");
+    QVERIFY(w);
     ClickTreeItem(w.get(), "elevation");
     QCOMPARE(w->selectedItem(), (SpecItem{SpecSection::kHinge, 2}));
     TimeFunctionEditor* editor = Editor(w.get(), "coordinates.theta1.prescribed");
@@ -185,6 +171,7 @@ class TimeFunctionEditorTest : public QObject {
 
   void inconsistentPulseShowsTheCoresMessage() {
     auto w = OpenSample("reaction_wheel_bus.yaml");
+    QVERIFY(w);
     ClickTreeItem(w.get(), "rw3");
     TimeFunctionEditor* editor = Editor(w.get(), "torque");
     QVERIFY(editor);
@@ -223,6 +210,7 @@ class TimeFunctionEditorTest : public QObject {
 
   void typeSwitchAndListText() {
     auto w = OpenSample("reaction_wheel_bus.yaml");
+    QVERIFY(w);
     ClickTreeItem(w.get(), "rw4");  // torque: 0.01 N m, a constant
     TimeFunctionEditor* editor = Editor(w.get(), "torque");
     QVERIFY(editor);
@@ -267,6 +255,7 @@ class TimeFunctionEditorTest : public QObject {
 
   void heldArrowIsOneUndoStep() {
     auto w = OpenSample("gimballed_antenna.yaml");
+    QVERIFY(w);
     ClickTreeItem(w.get(), "azimuth");
     TimeFunctionEditor* editor = Editor(w.get(), "coordinates.theta3.prescribed");
     QVERIFY(editor);
@@ -290,6 +279,7 @@ class TimeFunctionEditorTest : public QObject {
 
   void loadComponentsAreEditable() {
     auto w = OpenSample("hub_appendage_loads.yaml");
+    QVERIFY(w);
     ClickTreeItem(w.get(), "hub_kick");
     QCOMPARE(w->selectedItem(), (SpecItem{SpecSection::kLoad, 0}));
     auto* frame = qobject_cast<QComboBox*>(w->propertyForm()->editorFor("frame"));

@@ -29,38 +29,19 @@ class WorkbenchEditTest : public QObject {
   Q_OBJECT
 
  private:
-  std::unique_ptr<MainWindow> OpenSample(const QString& name) {
-    auto window = std::make_unique<MainWindow>(QString(), 0);
-    window->resize(1400, 900);
-    window->show();
-    [&] { QVERIFY(QTest::qWaitForWindowExposed(window.get())); }();
-    // Focus and shortcuts need Qt's active window; without a window manager (Xvfb) nothing
-    // activates it, so set it.
-    QApplication::setActiveWindow(window.get());
-    window->document()->load(t::SamplePath(name), &diagnostics_);
-    window->showStartPage(false);
-    [&] { QVERIFY(t::WaitCompiled(window->document())); }();
-    return window;
-  }
+  std::unique_ptr<MainWindow> OpenSample(const QString& name) { return t::OpenSampleWindow(name); }
 
-  // Clicks an item of the model tree (selects it everywhere).
-  void ClickTreeItem(MainWindow* w, const QString& text) {
-    QTreeWidget* tree = w->modelTree();
-    const QList<QTreeWidgetItem*> items = tree->findItems(text, Qt::MatchExactly | Qt::MatchRecursive);
-    QVERIFY(!items.isEmpty());
-    tree->scrollToItem(items.front());
-    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, tree->visualItemRect(items.front()).center());
-  }
+  void ClickTreeItem(MainWindow* w, const QString& text) { QVERIFY(t::ClickTreeItem(w, text)); }
 
   QuantitySpinBox* Box(MainWindow* w, const std::string& key) {
     return qobject_cast<QuantitySpinBox*>(w->propertyForm()->editorFor(key));
   }
 
-  flexdyn::Diagnostics diagnostics_;
 
  private slots:
   void typedValueWithUnitIsConvertedAndUndone() {
     auto w = OpenSample("dual_spin_damper.yaml");
+    QVERIFY(w);
     ClickTreeItem(w.get(), "damper");
     QCOMPARE(w->selectedItem(), (SpecItem{SpecSection::kBody, 1}));
     QuantitySpinBox* mass = Box(w.get(), "mass");
@@ -90,6 +71,7 @@ class WorkbenchEditTest : public QObject {
 
   void invalidInputShowsTheReadersMessage() {
     auto w = OpenSample("dual_spin_damper.yaml");
+    QVERIFY(w);
     ClickTreeItem(w.get(), "platform");
     QuantitySpinBox* mass = Box(w.get(), "mass");
     QSignalSpy errors(w->propertyForm(), &flexdyn::widgets::PropertyForm::inputError);
@@ -111,6 +93,7 @@ class WorkbenchEditTest : public QObject {
 
   void heldSpinBoxArrowIsOneUndoStep() {
     auto w = OpenSample("dual_spin_damper.yaml");
+    QVERIFY(w);
     ClickTreeItem(w.get(), "platform");
     QuantitySpinBox* mass = Box(w.get(), "mass");
     QStyleOptionSpinBox option;
@@ -134,6 +117,7 @@ class WorkbenchEditTest : public QObject {
 
   void deleteBodyWithDependentsAndUndo() {
     auto w = OpenSample("dual_spin_damper.yaml");
+    QVERIFY(w);
     const std::string before = flexdyn::io::FormatModelText(w->document()->spec());
     ClickTreeItem(w.get(), "platform");
     t::AnswerNextMessageBox(QMessageBox::Yes);
@@ -156,6 +140,7 @@ class WorkbenchEditTest : public QObject {
   // The model tree's context menu: add a 3-D shape to a body, edit it, undo.
   void treeContextMenuAddsAShape() {
     auto w = OpenSample("dual_spin_damper.yaml");
+    QVERIFY(w);
     QTreeWidget* tree = w->modelTree();
     const auto items = tree->findItems("damper", Qt::MatchExactly | Qt::MatchRecursive);
     QVERIFY(!items.isEmpty());
@@ -185,6 +170,7 @@ class WorkbenchEditTest : public QObject {
 
   void diagnosticClickSelectsTheField() {
     auto w = OpenSample("dual_spin_damper.yaml");
+    QVERIFY(w);
     ClickTreeItem(w.get(), "damper");
     // An unrealizable inertia (triangle inequality broken) typed into the form.
     QuantitySpinBox* jzz = Box(w.get(), "inertia.zz");

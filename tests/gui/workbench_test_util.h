@@ -12,6 +12,8 @@
 #include <QtTest>
 
 #include "app/workbench/document.h"
+#include "app/workbench/main_window.h"
+#include "widgets/model_tree.h"
 
 namespace flexdyn::workbench::test {
 
@@ -64,6 +66,31 @@ inline void AnswerNextMessageBox(QMessageBox::StandardButton answer) {
     if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
       box->button(answer)->click();
   });
+}
+
+/// A shown window with a sample open and compiled (nullptr if that fails). Qt's active window is
+/// set: focus and shortcuts need it, and without a window manager (Xvfb) nothing activates it.
+inline std::unique_ptr<MainWindow> OpenSampleWindow(const QString& name, const QSize& size = QSize(1400, 900)) {
+  auto window = std::make_unique<MainWindow>(QString(), 0);
+  window->resize(size);
+  window->show();
+  if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
+  QApplication::setActiveWindow(window.get());
+  Diagnostics diagnostics;
+  if (!window->document()->load(SamplePath(name), &diagnostics)) return nullptr;
+  window->showStartPage(false);
+  if (!WaitCompiled(window->document())) return nullptr;
+  return window;
+}
+
+/// Clicks the model-tree item with this text (selects it everywhere). False if there is none.
+inline bool ClickTreeItem(MainWindow* window, const QString& text) {
+  QTreeWidget* tree = window->modelTree();
+  const QList<QTreeWidgetItem*> items = tree->findItems(text, Qt::MatchExactly | Qt::MatchRecursive);
+  if (items.isEmpty()) return false;
+  tree->scrollToItem(items.front());
+  QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, tree->visualItemRect(items.front()).center());
+  return true;
 }
 
 inline int RunTest(QObject* test, int argc, char** argv) {
