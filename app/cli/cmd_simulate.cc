@@ -9,6 +9,7 @@
 #include "core/integration/simulator.h"
 #include "core/io/model_file.h"
 #include "core/io/results_writer.h"
+#include "core/io/units.h"
 #include "core/model/model.h"
 
 namespace flexdyn::cli {
@@ -61,27 +62,70 @@ void RegisterValidateCommand(CLI::App& app, int* exit_code) {
   });
 }
 
+// A number option of `simulate` ("--t-end" for the setting "t_end"), read like the model
+// file's value: a plain SI number or "<number> <unit>", with the reader's checks and messages.
+struct SettingOption {
+  SettingOption(const char* setting_name, const io::Dimension& value_dimension)
+      : setting(setting_name), dimension(value_dimension) {}
+
+  const char* setting;
+  io::Dimension dimension;
+  std::string text;
+  CLI::Option* option = nullptr;
+  double value = 0.0;
+
+  bool given() const { return option != nullptr && option->count() > 0; }
+  std::string name() const { return option->get_name(); }
+  // Parses and checks the text; prints the problem and returns false if there is one.
+  bool Read() {
+    std::string error, hint;
+    if (!io::ParseQuantity(text, dimension, &value, &error, &hint)) {
+      std::cerr << "flexdyn-cli: error: " << name() << ": " << error << " (" << hint << ")\n";
+      return false;
+    }
+    if (const auto problem = integration::CheckSimulationSetting(setting, value)) {
+      std::cerr << "flexdyn-cli: error: " << name() << ": " << problem->message << " ("
+                << problem->hint << ")\n";
+      return false;
+    }
+    return true;
+  }
+};
+
 void RegisterSimulateCommand(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand("simulate", "Run the nonlinear simulation and write a CSV");
   struct Args {
     std::string model, out;
-    double t_end = -1, output_step = -1, rtol = -1, atol = -1, max_step = -1;
+    SettingOption t_end{"t_end", io::kTime}, output_step{"output_step", io::kTime},
+        rtol{"rtol", io::kDimensionless}, atol{"atol", io::kDimensionless},
+        max_step{"max_step", io::kTime};
     std::string method;
     bool conventional = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("MODEL", args->model, "model file (.yaml)")->required();
-  cmd->add_option("--t-end", args->t_end, "stop time, s");
-  cmd->add_option("--output-step", args->output_step, "output interval, s");
-  cmd->add_option("--rtol", args->rtol, "relative tolerance");
-  cmd->add_option("--atol", args->atol, "absolute tolerance");
-  cmd->add_option("--max-step", args->max_step, "maximum step, s (0 = unlimited)");
+  args->t_end.option = cmd->add_option("--t-end", args->t_end.text, "stop time, s (or '2 min')");
+  args->output_step.option =
+      cmd->add_option("--output-step", args->output_step.text, "output interval, s");
+  args->rtol.option = cmd->add_option("--rtol", args->rtol.text, "relative tolerance");
+  args->atol.option = cmd->add_option("--atol", args->atol.text, "absolute tolerance");
+  args->max_step.option =
+      cmd->add_option("--max-step", args->max_step.text, "maximum step, s (0 = unlimited)");
   cmd->add_option("--method", args->method, "adams (non-stiff) or bdf (stiff)")
       ->check(CLI::IsMember({"adams", "bdf"}));
   cmd->add_flag("--conventional", args->conventional,
                 "report's formulation: no geometric stiffening");
   cmd->add_option("--out", args->out, "results CSV (default: MODEL name + .csv)");
   cmd->callback([args, exit_code] {
+    // Command-line values first: each gets the model file's checks.
+    bool values_ok = true;
+    for (SettingOption* o :
+         {&args->t_end, &args->output_step, &args->rtol, &args->atol, &args->max_step})
+      if (o->given()) values_ok = o->Read() && values_ok;
+    if (!values_ok) {
+      *exit_code = 2;
+      return;
+    }
     CompileOptions options;
     options.geometric_stiffening = !args->conventional;
     const std::shared_ptr<const Model> model = LoadModel(args->model, options, true);
@@ -90,15 +134,29 @@ void RegisterSimulateCommand(CLI::App& app, int* exit_code) {
       return;
     }
     integration::SimulationOptions sim = integration::SimulationOptions::FromSpec(model->simulation());
-    if (args->t_end >= 0) sim.t_end = args->t_end;
-    if (args->output_step > 0) sim.output_step = args->output_step;
-    if (args->rtol > 0) sim.rtol = args->rtol;
-    if (args->atol > 0) sim.atol = args->atol;
-    if (args->max_step >= 0) sim.max_step = args->max_step;
+    if (args->t_end.given()) sim.t_end = args->t_end.value;
+    if (args->output_step.given()) sim.output_step = args->output_step.value;
+    if (args->rtol.given()) sim.rtol = args->rtol.value;
+    if (args->atol.given()) sim.atol = args->atol.value;
+    if (args->max_step.given()) sim.max_step = args->max_step.value;
     if (!args->method.empty())
       sim.method = args->method == "bdf" ? IntegrationMethod::kBdf : IntegrationMethod::kAdams;
-    if (!(sim.output_step > 0.0)) {
-      std::cerr << "flexdyn-cli: error: output step must be positive\n";
+    // The steps against the time resolution of t_end, blamed on the option that was given (the
+    // model file's values were checked by the reader).
+    for (SettingOption* step : {&args->output_step, &args->max_step}) {
+      const double value = step == &args->output_step ? sim.output_step : sim.max_step;
+      if (step == &args->max_step && value == 0.0) continue;
+      const SettingOption* blamed = step->given()         ? step
+                                    : args->t_end.given() ? &args->t_end
+                                                          : nullptr;
+      if (blamed == nullptr) continue;
+      if (const auto problem = integration::CheckStepResolution(step->setting, value, sim.t_end)) {
+        std::cerr << "flexdyn-cli: error: " << blamed->name() << ": " << problem->message << " ("
+                  << problem->hint << ")\n";
+        values_ok = false;
+      }
+    }
+    if (!values_ok) {
       *exit_code = 2;
       return;
     }
@@ -123,8 +181,13 @@ void RegisterSimulateCommand(CLI::App& app, int* exit_code) {
               << result.num_steps << " steps, " << result.num_rhs_evaluations
               << " evaluations)\n";
     if (result.status != integration::RunStatus::kCompleted) {
-      std::cerr << "flexdyn-cli: error: " << result.message << " (results up to t = "
-                << result.t_reached << " s kept in " << out << ")\n";
+      std::cerr << "flexdyn-cli: error: " << result.message;
+      if (history.num_rows() > 0)
+        std::cerr << " (results up to t = " << history.Row(history.num_rows() - 1)(0)
+                  << " s kept in " << out << ")";
+      else
+        std::cerr << " (no results: " << out << " holds the header row only)";
+      std::cerr << "\n";
       *exit_code = 1;
     }
   });

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/integration/simulator.h"
 #include "core/io/matrix_file.h"
 #include "core/io/model_file_control.h"
 #include "core/io/model_file_environment.h"
@@ -298,6 +300,36 @@ struct BodyInfo {
   int num_nodes = 0;
 };
 
+// Where the second YAML document of `text` starts: its '---' (or, after a '...', its first
+// token), from yaml-cpp's document-start events; a null mark if there is none.
+YAML::Mark SecondDocumentStart(const std::string& text) {
+  struct DocumentStarts : YAML::EventHandler {
+    std::vector<YAML::Mark> marks;
+    void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+  };
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  try {
+    while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+    }
+  } catch (const YAML::Exception&) {
+    // Only reached for a text that YAML::LoadAll read; a failure just leaves the line unknown.
+  }
+  return starts.marks.size() < 2 ? YAML::Mark::null_mark() : starts.marks[1];
+}
+
 class ModelReader {
  public:
   ModelReader(const std::string& file, Diagnostics* diagnostics)
@@ -340,8 +372,9 @@ class ModelReader {
 ModelSpec ModelReader::Read(const std::string& text) {
   spec_.source_file = r_.file();
   YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::DeepRecursion& e) {
     r_.Error(r_.Loc(e.mark), "", "YAML syntax error: lists or maps are nested too deeply",
              "a model file needs only a few levels of nesting; check for runaway brackets");
@@ -355,6 +388,13 @@ ModelSpec ModelReader::Read(const std::string& text) {
     }
     r_.Error(r_.Loc(e.mark), "", "YAML syntax error: " + e.msg, hint);
     return spec_;
+  }
+  if (!documents.empty()) root = documents.front();
+  // A second document ('---' after the first) would be ignored silently: an error at its '---'.
+  if (documents.size() > 1) {
+    r_.Error(r_.Loc(SecondDocumentStart(text)), "",
+             "a second YAML document starts here; a model file holds one document",
+             "remove the '---' line and what follows it, or merge the two documents");
   }
   const Item root_item{root, SourceLoc{r_.file(), 1, 1}, ""};
   if (root.IsNull()) {
@@ -459,39 +499,42 @@ void ModelReader::ReadSimulation(const Item& item, SimulationSpec* sim) {
   const MapFields f(&r_, item, {"t_end", "output_step", "rtol", "atol", "max_step", "method"},
                     "simulation");
   if (!f.ok()) return;
-  auto positive = [&](const char* key, const Dimension& dim, double* value) {
+  // The checks are the simulator's (integration::CheckSimulationSetting), so that the model file
+  // and the command line word them alike. Returns the item if its value was taken.
+  auto setting = [&](const char* key, const Dimension& dim, double* value) -> const Item* {
     const Item* v = f.Find(key);
-    if (v == nullptr) return;
+    if (v == nullptr) return nullptr;
     double x = 0.0;
-    if (!r_.Quantity(*v, dim, &x)) return;
-    if (!(x > 0.0)) {
-      r_.Error(*v, std::string(key) + " must be positive, got " + v->node.Scalar(),
-               "give a value > 0");
-      return;
+    if (!r_.Quantity(*v, dim, &x)) return nullptr;
+    if (const auto problem = integration::CheckSimulationSetting(key, x)) {
+      r_.Error(*v, problem->message, problem->hint);
+      return nullptr;
     }
     *value = x;
+    return v;
   };
-  positive("t_end", kTime, &sim->t_end);
-  positive("output_step", kTime, &sim->output_step);
-  positive("rtol", kDimensionless, &sim->rtol);
-  positive("atol", kDimensionless, &sim->atol);
-  if (const Item* v = f.Find("max_step")) {
-    double x = 0.0;
-    if (r_.Quantity(*v, kTime, &x)) {
-      if (x < 0.0) {
-        r_.Error(*v, "max_step must not be negative, got " + v->node.Scalar(),
-                 "give a value > 0, or 0 for no limit");
-      } else {
-        sim->max_step = x;
-      }
-    }
+  const Item* t_end = setting("t_end", kTime, &sim->t_end);
+  const Item* output_step = setting("output_step", kTime, &sim->output_step);
+  setting("rtol", kDimensionless, &sim->rtol);
+  setting("atol", kDimensionless, &sim->atol);
+  const Item* max_step = setting("max_step", kTime, &sim->max_step);
+  // Steps below the time resolution of t_end are lost in round-off: reported at the step, or at
+  // t_end when the step is the default. Not when t_end itself was wrong (the default is not it).
+  if (t_end != nullptr || f.Find("t_end") == nullptr) {
+    auto resolution = [&](const char* key, const Item* taken, const Item* written, double step) {
+      if (taken == nullptr && written != nullptr) return;  // the step had its own error
+      const Item* at = taken != nullptr ? taken : t_end;
+      if (at == nullptr) return;  // both defaults
+      if (const auto problem = integration::CheckStepResolution(key, step, sim->t_end))
+        r_.Error(*at, problem->message, problem->hint);
+    };
+    resolution("output_step", output_step, f.Find("output_step"), sim->output_step);
+    if (sim->max_step > 0.0) resolution("max_step", max_step, f.Find("max_step"), sim->max_step);
   }
-  if (const Item* v = f.Find("rtol"); v != nullptr && sim->rtol >= 1.0) {
-    r_.Error(*v, "rtol must be below 1, got " + v->node.Scalar(),
-             "rtol is a relative tolerance such as 1e-8");
-  }
-  if (const Item* v = f.Find("output_step"); v != nullptr && sim->output_step > sim->t_end) {
-    r_.Warning(*v, "output_step is longer than t_end: only the initial state will be output");
+  if (output_step != nullptr && sim->output_step > sim->t_end) {
+    r_.Warning(
+        *output_step,
+        "output_step is longer than t_end: only the initial and the final state will be output");
   }
   if (const Item* v = f.Find("method")) {
     std::string method;

@@ -178,10 +178,24 @@ bool SectionReader::SideFile(const Item& item, Eigen::MatrixXd* value, std::stri
     return false;
   }
   if (!ExpectScalar(*file, "a file name")) return false;
-  *origin = " " + Quote(file->node.Scalar());
-  const int before = diags_->num_errors();
-  *value = ReadMatrixFile(file->node.Scalar(), diags_, file->loc, item.field);
-  return diags_->num_errors() == before;
+  const std::string& path = file->node.Scalar();
+  *origin = " " + Quote(path);
+  Diagnostics side;
+  *value = ReadMatrixFile(path, &side, file->loc, item.field);
+  // A problem of the side file as a whole (an empty file) has no line there: it is reported at
+  // the model-file line that names the file, and names it.
+  const std::string reference = "; side file referenced at ";
+  for (const Diagnostic& d : side.items()) {
+    if (d.loc.line > 0 || d.loc.file == file->loc.file) {
+      diags_->Add(d.severity, d.loc, d.field, d.message, d.hint);
+      continue;
+    }
+    const std::string message = d.message.substr(0, d.message.find(reference));
+    const std::string resolved = d.loc.file != path ? " (" + d.loc.file + ")" : "";
+    diags_->Add(d.severity, file->loc, d.field,
+                "side file " + Quote(path) + resolved + ": " + message, d.hint);
+  }
+  return !side.has_errors();
 }
 
 bool SectionReader::Matrix(const Item& item,

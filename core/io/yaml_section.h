@@ -86,6 +86,8 @@ class SectionReader {
   bool Sequence(const Item& item, kinematics::EulerSequence* value);
   bool Name(const Item& item, const std::string& what, std::string* value);
   /// {file: path}: a side file of plain SI numbers (core/io/matrix_file.h). *origin = " 'path'".
+  /// Problems at a side-file line are reported there; a problem of the file as a whole (an empty
+  /// file) at the model-file line of `path`, naming the side file.
   bool SideFile(const Item& item, Eigen::MatrixXd* value, std::string* origin);
   /// A matrix inline as a list of equally long rows (each entry read by `element`) or a side
   /// file. *origin is " (from side file 'path')" or empty, for messages.
