@@ -180,6 +180,32 @@ double PhaseOnBranch(const std::complex<double>& g, double reference_rad) {
   return a + 2.0 * M_PI * std::round((reference_rad - a) / (2.0 * M_PI));
 }
 
+double BodeFactorArgument(const std::complex<double>& root, double w_rad_s, double axis_tolerance) {
+  // (1 - j w / r) = (r - j w) conj(r) / |r|^2 = (|r|^2 - w Im r - j w Re r) / |r|^2: its imaginary
+  // part keeps the sign of -Re r for all w > 0, so atan2 never meets its branch cut.
+  const double re = std::abs(root.real()) <= axis_tolerance ? 0.0 : root.real();
+  const double im = root.imag();
+  const double x = re * re + im * im - w_rad_s * im;
+  if (re != 0.0) return std::atan2(-w_rad_s * re, x);
+  // On the axis: the limit Re r -> 0- of atan2(-w Re r, x).
+  if (x > 0.0) return 0.0;
+  return x < 0.0 ? M_PI : M_PI / 2;
+}
+
+double CalcBodePhase(const TransferFunction& tf, double w_rad_s) {
+  const int n_int = tf.num_origin_poles - tf.num_origin_zeros;
+  double phase = (tf.bode_gain < 0.0 ? M_PI : 0.0) - n_int * (M_PI / 2);
+  for (Eigen::Index i = 0; i < tf.zeros.size(); ++i) {
+    if (std::abs(tf.zeros(i)) <= tf.origin_tolerance) continue;  // in N
+    phase += BodeFactorArgument(tf.zeros(i), w_rad_s, tf.origin_tolerance);
+  }
+  for (Eigen::Index i = 0; i < tf.poles.size(); ++i) {
+    if (std::abs(tf.poles(i)) <= tf.origin_tolerance) continue;  // in N
+    phase -= BodeFactorArgument(tf.poles(i), w_rad_s, tf.origin_tolerance);
+  }
+  return phase;
+}
+
 namespace {
 
 void AddLogGrid(double w_lo, double w_hi, int per_decade, std::vector<double>* w) {
@@ -266,7 +292,7 @@ FrequencyResponse CalcFrequencyResponse(const StateSpace& siso, const std::vecto
     fr.w_rad_s.push_back(w);
     fr.response.push_back(g);
     fr.mag_dB.push_back(MagDb(g));
-    fr.phase_deg.push_back(PhaseOnBranch(g, CalcFactorPhase(tf, w)) * 180.0 / M_PI);
+    fr.phase_deg.push_back(PhaseOnBranch(g, CalcBodePhase(tf, w)) * 180.0 / M_PI);
   }
   return fr;
 }
@@ -328,7 +354,7 @@ FrequencyResponse CalcFrequencyResponseAuto(const StateSpace& siso, const Freque
     fr.w_rad_s.push_back(x);
     fr.response.push_back(g);
     fr.mag_dB.push_back(MagDb(g));
-    fr.phase_deg.push_back(PhaseOnBranch(g, CalcFactorPhase(tf, x)) * 180.0 / M_PI);
+    fr.phase_deg.push_back(PhaseOnBranch(g, CalcBodePhase(tf, x)) * 180.0 / M_PI);
   }
   return fr;
 }
