@@ -27,8 +27,10 @@ std::string DataPath(const std::string& name) {
 
 // A fresh scratch directory with the mesh files meshes/bus.stl and antenna.OBJ (their content is
 // never parsed by the reader).
+// ctest runs the tests of this file in parallel processes: one directory per test.
 fs::path MakeModelDir(const std::string& name) {
-  const fs::path dir = test::ScratchPath(name);
+  const fs::path dir =
+      test::ScratchPath(name + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::remove_all(dir);
   fs::create_directories(dir / "meshes");
   std::ofstream(dir / "meshes" / "bus.stl") << "solid bus\nendsolid bus\n";
