@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-# C is needed by VTK's Debian CMake config (MPI C component) once the 3-D view lands.
+# C is needed by VTK's Debian CMake config (its MPI C component).
 project(FlexDyn VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -33,6 +33,18 @@ if(FLEXDYN_BUILD_QT)
   endif()
 endif()
 if(FLEXDYN_HAVE_QT)
+  # The workbench's 3-D view: VTK 9.1 with its Qt module (Debian: libvtk9-qt-dev). Debian's VTK
+  # config looks for MPI's C bindings, so MPI is found first.
+  find_package(MPI QUIET COMPONENTS C)
+  find_package(VTK 9.1 QUIET COMPONENTS
+    CommonCore CommonDataModel CommonTransforms FiltersSources FiltersCore
+    RenderingCore RenderingOpenGL2 RenderingAnnotation InteractionStyle IOGeometry IOImage
+    GUISupportQt)
+  if(VTK_FOUND)
+    set(FLEXDYN_HAVE_VTK ON)
+  else()
+    message(STATUS "VTK 9.1 (libvtk9-qt-dev) not found: the workbench is built without its 3-D view")
+  endif()
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)

@@ -15,3 +15,9 @@ target_compile_definitions(flexdyn_widgets PUBLIC
   QT_DISABLE_DEPRECATED_BEFORE=0x050F00)
 target_link_libraries(flexdyn_widgets PUBLIC
   flexdyn_core Qt5::Core Qt5::Gui Qt5::Widgets Qt5::Svg Qt5::PrintSupport ${QWT_LIBRARY})
+
+# flexdyn_view3d: the VTK 3-D view (bodies, deformed FE meshes, frames, playback rendering). A
+# library of its own so that the rest of the widgets build without VTK.
+if(FLEXDYN_HAVE_VTK)
+  add_subdirectory(view3d)
+endif()

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   flexdyn::cli::RegisterValidateCommand(app, &exit_code);
   flexdyn::cli::RegisterSimulateCommand(app, &exit_code);
   flexdyn::cli::RegisterMakeBeamCommand(app, &exit_code);
+  flexdyn::cli::RegisterPoseCommand(app, &exit_code);
   flexdyn::cli::RegisterLinearCommands(app, &exit_code);
   try {
     app.parse(argc, argv);

@@ -1,6 +1,7 @@
-// flexdyn: the desktop workbench. `flexdyn [MODEL.yaml] [--screenshot FILE]`.
+// flexdyn: the desktop workbench. `flexdyn [MODEL.yaml] [--run [--t-end S]] [--screenshot FILE]`.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <memory>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QIcon>
@@ -11,6 +12,8 @@
 #include "app/workbench/autosave.h"
 #include "app/workbench/file_controller.h"
 #include "app/workbench/main_window.h"
+#include "app/workbench/run_docks.h"
+#include "app/workbench/run_panel.h"
 #include "widgets/topology_scene.h"
 
 #ifndef FLEXDYN_SAMPLES_DIR
@@ -21,6 +24,8 @@ namespace {
 
 using flexdyn::workbench::Autosaver;
 using flexdyn::workbench::MainWindow;
+using flexdyn::workbench::RunOptions;
+using flexdyn::workbench::RunPanel;
 
 // Samples next to the installed program, else the source tree's.
 QString FindSamplesDir() {
@@ -74,7 +79,9 @@ int main(int argc, char** argv) {
   QCommandLineOption autosave("autosave-interval", "seconds between autosaves (0 = off)", "S", "60");
   QCommandLineOption recover("recover", "recovery of unsaved work: ask, yes or no", "POLICY", "ask");
   QCommandLineOption size("size", "window size WIDTHxHEIGHT", "WxH", "1500x900");
-  parser.addOptions({screenshot, autosave, recover, size});
+  QCommandLineOption run("run", "run the model once it is compiled (Runs dock)");
+  QCommandLineOption t_end("t-end", "end time of that run, s (default: the model's)", "S");
+  parser.addOptions({screenshot, autosave, recover, size, run, t_end});
   parser.process(app);
 
   const QStringList wh = parser.value(size).split('x');
@@ -87,12 +94,32 @@ int main(int argc, char** argv) {
   window.show();
   OfferRecovery(&window, parser.isSet(screenshot) ? "no" : parser.value(recover));
 
+  auto run_started = std::make_shared<bool>(false);
+  if (parser.isSet(run)) {
+    RunPanel* panel = window.runDocks()->runPanel();
+    if (parser.isSet(t_end)) {
+      RunOptions options = panel->options();
+      options.simulation.t_end = parser.value(t_end).toDouble();
+      panel->setOptions(options);
+    }
+    auto* start = new QTimer(&window);
+    QObject::connect(start, &QTimer::timeout, &window, [&window, panel, start, run_started] {
+      if (window.document()->isCompiling()) return;
+      start->stop();
+      panel->startRun();
+      *run_started = true;
+    });
+    start->start(20);
+  }
   if (parser.isSet(screenshot)) {
     const QString file = parser.value(screenshot);
-    // Wait for the first compile (diagnostics, status bar), then grab the window.
+    const bool wait_for_run = parser.isSet(run);
+    // Wait for the first compile (diagnostics, status bar) and the run, then grab the window.
     auto* poll = new QTimer(&window);
-    QObject::connect(poll, &QTimer::timeout, &window, [&window, &clock, file, poll] {
+    QObject::connect(poll, &QTimer::timeout, &window,
+                     [&window, &clock, file, poll, wait_for_run, run_started] {
       if (window.document()->isCompiling()) return;
+      if (wait_for_run && (!*run_started || window.runDocks()->runs()->numRunning() > 0)) return;
       poll->stop();
       window.topologyView()->fitGraph();
       const bool ok = window.grab().save(file);

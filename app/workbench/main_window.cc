@@ -21,6 +21,7 @@
 #include "app/workbench/cli_commands.h"
 #include "app/workbench/file_controller.h"
 #include "app/workbench/graph_edit_controller.h"
+#include "app/workbench/run_docks.h"
 #include "app/workbench/spec_commands.h"
 #include "app/workbench/start_page.h"
 #include "widgets/diagnostics_view.h"
@@ -51,6 +52,9 @@ MainWindow::MainWindow(const QString& samples_dir, int autosave_ms, QWidget* par
   if (autosave_ms > 0) autosaver_ = new Autosaver(document_, autosave_ms, QString(), this);
   createDocks();
   createActions();
+  run_docks_ = new RunDocks(document_, this);
+  tabifyDockWidget(findChild<QDockWidget*>("diagnosticsDock"), run_docks_->runsDock());
+  for (QDockWidget* d : run_docks_->docks()) view_menu_->addAction(d->toggleViewAction());
 
   connect(document_, &Document::replaced, this, [this] {
     has_selection_ = false;

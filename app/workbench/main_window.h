@@ -25,6 +25,7 @@ namespace flexdyn::workbench {
 class Autosaver;
 class FileController;
 class GraphEditController;
+class RunDocks;
 class StartPage;
 
 class MainWindow : public QMainWindow {
@@ -44,6 +45,7 @@ class MainWindow : public QMainWindow {
   widgets::PropertyForm* propertyForm() { return form_; }
   widgets::DiagnosticsView* diagnosticsView() { return diagnostics_; }
   StartPage* startPage() { return start_page_; }
+  RunDocks* runDocks() { return run_docks_; }
 
   /// The shared selection: shows `item` everywhere and focuses `field_key` in the editor.
   void select(const io::SpecItem& item, const std::string& field_key = std::string());
@@ -81,6 +83,7 @@ class MainWindow : public QMainWindow {
   widgets::PropertyForm* form_ = nullptr;
   widgets::DiagnosticsView* diagnostics_ = nullptr;
   QUndoView* undo_view_ = nullptr;
+  RunDocks* run_docks_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QMenu* view_menu_ = nullptr;
   io::SpecItem selected_{io::SpecSection::kModel, -1};

@@ -400,7 +400,11 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
                    TimeHistory* history, RunObserver* observer) {
   const Model& model = *model_ptr;
   RunResult result;
-  history->SetColumns(OutputColumns(model));
+  // A caller that set the columns beforehand (a GUI plotting the run from another thread) keeps
+  // them untouched here, so its reads never race with this write.
+  std::vector<std::string> output_columns = OutputColumns(model);
+  if (history->columns() != output_columns || history->num_rows() > 0)
+    history->SetColumns(std::move(output_columns));
   const std::vector<std::string> columns = history->columns();
   const int num_columns = static_cast<int>(columns.size());
   if (const std::string invalid = CheckSimulationOptions(options); !invalid.empty()) {

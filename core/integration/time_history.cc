@@ -1,5 +1,6 @@
 #include "core/integration/time_history.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace flexdyn::integration {
@@ -22,6 +23,23 @@ void TimeHistory::AppendRow(const Eigen::VectorXd& row) {
                                 " values for " + std::to_string(columns_.size()) + " columns");
   std::lock_guard<std::mutex> lock(mutex_);
   rows_.push_back(row);
+}
+
+Eigen::MatrixXd TimeHistory::RowsFrom(int first_row) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const int first = std::max(0, first_row);
+  const int n = std::max(0, static_cast<int>(rows_.size()) - first);
+  Eigen::MatrixXd rows(n, static_cast<Eigen::Index>(columns_.size()));
+  for (int i = 0; i < n; ++i) rows.row(i) = rows_[first + i].transpose();
+  return rows;
+}
+
+int TimeHistory::RowAtOrBefore(double t_s) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (rows_.empty()) return -1;
+  const auto after = std::upper_bound(rows_.begin(), rows_.end(), t_s,
+                                      [](double t, const Eigen::VectorXd& row) { return t < row(0); });
+  return std::max(0, static_cast<int>(after - rows_.begin()) - 1);
 }
 
 int TimeHistory::num_rows() const {

@@ -168,6 +168,16 @@ std::optional<ResultsTable> ReadResultsCsv(const std::string& path, Diagnostics*
   return ParseResultsCsv(buffer.str(), path, diagnostics);
 }
 
+std::unique_ptr<integration::TimeHistory> ToTimeHistory(const ResultsTable& table) {
+  auto history = std::make_unique<integration::TimeHistory>(table.names());
+  Eigen::VectorXd row(table.num_columns());
+  for (int i = 0; i < table.num_rows(); ++i) {
+    for (int c = 0; c < table.num_columns(); ++c) row(c) = table.column(c)[i];
+    history->AppendRow(row);
+  }
+  return history;
+}
+
 std::vector<double> CalcRowNorm(const std::vector<double>& x, const std::vector<double>& y,
                                 const std::vector<double>& z) {
   if (x.size() != y.size() || x.size() != z.size()) {

@@ -5,10 +5,12 @@
 // columns are fine. Plus the small post-processing steps the plot tool needs (norms, drift), kept
 // here so they are Qt-free and unit-tested.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/integration/time_history.h"
 #include "core/model/diagnostics.h"
 
 namespace flexdyn::io {
@@ -47,6 +49,10 @@ std::optional<ResultsTable> ParseResultsCsv(const std::string& text, const std::
 
 /// Reads and parses the file at `path` (see ParseResultsCsv); an unreadable file is an error.
 std::optional<ResultsTable> ReadResultsCsv(const std::string& path, Diagnostics* diagnostics);
+
+/// The table as a run's TimeHistory (same columns, one row per table row), e.g. to show a saved
+/// run like a fresh one.
+std::unique_ptr<integration::TimeHistory> ToTimeHistory(const ResultsTable& table);
 
 /// Row-wise Euclidean norm sqrt(x^2 + y^2 + z^2) of three equally long series.
 /// Throws std::invalid_argument if the lengths differ.

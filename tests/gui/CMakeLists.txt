@@ -25,13 +25,16 @@ endif()
 
 # The workbench (app/workbench): real widgets driven by QTest events.
 if(TARGET flexdyn_workbench)
-  foreach(t workbench_edit_test workbench_graph_test workbench_files_test workbench_build_model_test)
+  foreach(t workbench_edit_test workbench_graph_test workbench_files_test workbench_build_model_test
+            workbench_run_test)
     flexdyn_add_gui_test(${t} flexdyn_workbench)
     target_compile_definitions(${t} PRIVATE FLEXDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})
   endforeach()
   target_compile_definitions(workbench_files_test PRIVATE FLEXDYN_CLI_PATH="$<TARGET_FILE:flexdyn-cli>")
   add_dependencies(workbench_files_test flexdyn-cli)
+  target_compile_definitions(workbench_run_test PRIVATE FLEXDYN_CLI_PATH="$<TARGET_FILE:flexdyn-cli>")
+  add_dependencies(workbench_run_test flexdyn-cli)
 endif()
 
 # The function-of-time editor (widgets/time_function_editor.h) in the workbench's property form.
@@ -39,4 +42,16 @@ if(TARGET flexdyn_workbench)
   flexdyn_add_gui_test(time_function_editor_test flexdyn_workbench)
   target_compile_definitions(time_function_editor_test PRIVATE FLEXDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(time_function_editor_test PRIVATE ${PROJECT_SOURCE_DIR})
+endif()
+
+# Live monitors and the channel browser (widgets/monitor_*, widgets/channel_*).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/monitor_panel_test.cc)
+  flexdyn_add_gui_test(monitor_panel_test flexdyn_widgets)
+  target_compile_definitions(monitor_panel_test PRIVATE FLEXDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+# The VTK 3-D view (widgets/view3d). Needs a GL context: xvfb-run (Mesa llvmpipe).
+if(TARGET flexdyn_view3d AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/view3d_test.cc)
+  flexdyn_add_gui_test(view3d_test flexdyn_view3d)
+  target_compile_definitions(view3d_test PRIVATE FLEXDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
