@@ -16,6 +16,8 @@ target_compile_definitions(flexdyn_widgets PUBLIC
 target_link_libraries(flexdyn_widgets PUBLIC
   flexdyn_core Qt5::Core Qt5::Gui Qt5::Widgets Qt5::Svg Qt5::PrintSupport ${QWT_LIBRARY})
 
+add_subdirectory(analysis)
+
 # flexdyn_view3d: the VTK 3-D view (bodies, deformed FE meshes, frames, playback rendering). A
 # library of its own so that the rest of the widgets build without VTK.
 if(FLEXDYN_HAVE_VTK)

@@ -6,7 +6,9 @@ file(GLOB FLEXDYN_WORKBENCH_SOURCES CONFIGURE_DEPENDS
 list(REMOVE_ITEM FLEXDYN_WORKBENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
 add_library(flexdyn_workbench STATIC ${FLEXDYN_WORKBENCH_SOURCES})
 set_target_properties(flexdyn_workbench PROPERTIES AUTOMOC ON)
-target_link_libraries(flexdyn_workbench PUBLIC flexdyn_widgets flexdyn_core Qt5::Concurrent)
+# The 3-D view (widgets/view3d, VTK) and the analysis plots (widgets/analysis) are part of it.
+target_link_libraries(flexdyn_workbench PUBLIC flexdyn_view3d flexdyn_analysis_widgets flexdyn_widgets
+                      flexdyn_core Qt5::Concurrent)
 
 add_executable(flexdyn main.cc ${PROJECT_SOURCE_DIR}/resources/flexdyn.qrc)
 set_target_properties(flexdyn PROPERTIES AUTORCC ON)

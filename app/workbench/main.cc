@@ -1,6 +1,11 @@
 // flexdyn: the desktop workbench. `flexdyn [MODEL.yaml] [--run [--t-end S]] [--screenshot FILE]`.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
+#include <QSettings>
+#include <QSurfaceFormat>
+#include <QTabWidget>
+#include <QVTKOpenGLNativeWidget.h>
 #include <memory>
 #include <QDir>
 #include <QElapsedTimer>
@@ -62,6 +67,8 @@ void OfferRecovery(MainWindow* window, const QString& policy) {
 int main(int argc, char** argv) {
   QElapsedTimer clock;
   clock.start();
+  // The 3-D view's QVTKOpenGLNativeWidget needs its surface format before the application exists.
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication::setAttribute(Qt::AA_EnableHighDpiScaling);
   QApplication::setAttribute(Qt::AA_UseHighDpiPixmaps);
   QApplication app(argc, argv);
@@ -81,17 +88,30 @@ int main(int argc, char** argv) {
   QCommandLineOption size("size", "window size WIDTHxHEIGHT", "WxH", "1500x900");
   QCommandLineOption run("run", "run the model once it is compiled (Runs dock)");
   QCommandLineOption t_end("t-end", "end time of that run, s (default: the model's)", "S");
-  parser.addOptions({screenshot, autosave, recover, size, run, t_end});
+  QCommandLineOption show("show", "central view: topology or 3d", "VIEW", "topology");
+  QCommandLineOption raise("raise", "bring these docks to front (comma-separated: runs, monitors, "
+                           "channels, linearization, eigen, transferFunction, properties, ...)", "DOCKS");
+  parser.addOptions({screenshot, autosave, recover, size, run, t_end, show, raise});
   parser.process(app);
 
   const QStringList wh = parser.value(size).split('x');
   MainWindow window(FindSamplesDir(), parser.value(autosave).toInt() * 1000);
-  if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
   window.showStartPage(true);
   if (!parser.positionalArguments().isEmpty()) {
     if (window.files()->open(parser.positionalArguments().front())) window.showStartPage(false);
   }
+  if (parser.value(show) == QLatin1String("3d")) window.centralTabs()->setCurrentIndex(1);
+  for (const QString& name : parser.value(raise).split(',', Qt::SkipEmptyParts)) {
+    if (auto* dock = window.findChild<QDockWidget*>(name.trimmed() + QStringLiteral("Dock"))) {
+      dock->show();
+      dock->raise();
+    }
+  }
   window.show();
+  // After show(): the docks' size hints would otherwise grow the window past the given size. A
+  // saved window geometry (QSettings) wins unless --size is given.
+  if (wh.size() == 2 && (parser.isSet(size) || !QSettings().contains("window/geometry")))
+    window.resize(wh[0].toInt(), wh[1].toInt());
   OfferRecovery(&window, parser.isSet(screenshot) ? "no" : parser.value(recover));
 
   auto run_started = std::make_shared<bool>(false);
@@ -122,7 +142,7 @@ int main(int argc, char** argv) {
       if (wait_for_run && (!*run_started || window.runDocks()->runs()->numRunning() > 0)) return;
       poll->stop();
       window.topologyView()->fitGraph();
-      const bool ok = window.grab().save(file);
+          const bool ok = window.grab().save(file);
       std::fprintf(stderr, "flexdyn: %s %s after %lld ms\n", ok ? "wrote" : "could not write",
                    qPrintable(file), static_cast<long long>(clock.elapsed()));
       QApplication::exit(ok ? 0 : 1);

@@ -14,20 +14,24 @@
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QToolBar>
 #include <QUndoView>
 
+#include "app/workbench/analysis_docks.h"
 #include "app/workbench/autosave.h"
 #include "app/workbench/cli_commands.h"
 #include "app/workbench/file_controller.h"
 #include "app/workbench/graph_edit_controller.h"
 #include "app/workbench/run_docks.h"
 #include "app/workbench/spec_commands.h"
+#include "app/workbench/view3d_link.h"
 #include "app/workbench/start_page.h"
 #include "widgets/diagnostics_view.h"
 #include "widgets/model_tree.h"
 #include "widgets/property_form.h"
 #include "widgets/topology_scene.h"
+#include "widgets/view3d/view3d_panel.h"
 
 namespace flexdyn::workbench {
 
@@ -42,9 +46,14 @@ MainWindow::MainWindow(const QString& samples_dir, int autosave_ms, QWidget* par
   scene_ = new widgets::TopologyScene(this);
   view_ = new widgets::TopologyView(scene_);
   start_page_ = new StartPage(samples_dir);
+  view3d_panel_ = new view3d::View3dPanel;
+  central_tabs_ = new QTabWidget;
+  central_tabs_->setDocumentMode(true);
+  central_tabs_->addTab(view_, tr("Topology"));
+  central_tabs_->addTab(view3d_panel_, tr("3-D view"));
   central_ = new QStackedWidget;
   central_->addWidget(start_page_);
-  central_->addWidget(view_);
+  central_->addWidget(central_tabs_);
   setCentralWidget(central_);
 
   files_ = new FileController(document_, this);
@@ -54,7 +63,18 @@ MainWindow::MainWindow(const QString& samples_dir, int autosave_ms, QWidget* par
   createActions();
   run_docks_ = new RunDocks(document_, this);
   tabifyDockWidget(findChild<QDockWidget*>("diagnosticsDock"), run_docks_->runsDock());
-  for (QDockWidget* d : run_docks_->docks()) view_menu_->addAction(d->toggleViewAction());
+  analysis_docks_ = new AnalysisDocks(document_, run_docks_->runs(), this);
+  // The right column holds one tab group: editing, analysis and the run plots.
+  QDockWidget* properties = findChild<QDockWidget*>("propertiesDock");
+  for (QDockWidget* d : analysis_docks_->docks() + run_docks_->docks())
+    if (d != run_docks_->runsDock()) tabifyDockWidget(properties, d);
+  properties->raise();
+  resizeDocks({findChild<QDockWidget*>("modelDock")}, {220}, Qt::Horizontal);
+  for (QDockWidget* d : run_docks_->docks() + analysis_docks_->docks())
+    view_menu_->addAction(d->toggleViewAction());
+  view3d_link_ = new View3dLink(document_, run_docks_, analysis_docks_, view3d_panel_, this);
+  // Picking a mode shows it in 3-D.
+  connect(analysis_docks_, &AnalysisDocks::modeSelected, this, [this] { central_tabs_->setCurrentWidget(view3d_panel_); });
 
   connect(document_, &Document::replaced, this, [this] {
     has_selection_ = false;
@@ -228,7 +248,7 @@ void MainWindow::rebuildRecentMenu() {
 }
 
 void MainWindow::showStartPage(bool show) {
-  central_->setCurrentWidget(show ? static_cast<QWidget*>(start_page_) : view_);
+  central_->setCurrentWidget(show ? static_cast<QWidget*>(start_page_) : central_tabs_);
   if (!show) view_->fitGraph();
 }
 

@@ -9,6 +9,7 @@
 
 class QDockWidget;
 class QStackedWidget;
+class QTabWidget;
 class QUndoView;
 class QMenu;
 
@@ -20,11 +21,17 @@ class TopologyScene;
 class TopologyView;
 }  // namespace flexdyn::widgets
 
+namespace flexdyn::view3d {
+class View3dPanel;
+}  // namespace flexdyn::view3d
+
 namespace flexdyn::workbench {
 
 class Autosaver;
+class View3dLink;
 class FileController;
 class GraphEditController;
+class AnalysisDocks;
 class RunDocks;
 class StartPage;
 
@@ -46,6 +53,11 @@ class MainWindow : public QMainWindow {
   widgets::DiagnosticsView* diagnosticsView() { return diagnostics_; }
   StartPage* startPage() { return start_page_; }
   RunDocks* runDocks() { return run_docks_; }
+  AnalysisDocks* analysisDocks() { return analysis_docks_; }
+  view3d::View3dPanel* view3dPanel() { return view3d_panel_; }
+  View3dLink* view3dLink() { return view3d_link_; }
+  /// The central tabs: 0 topology graph, 1 3-D view.
+  QTabWidget* centralTabs() { return central_tabs_; }
 
   /// The shared selection: shows `item` everywhere and focuses `field_key` in the editor.
   void select(const io::SpecItem& item, const std::string& field_key = std::string());
@@ -84,6 +96,10 @@ class MainWindow : public QMainWindow {
   widgets::DiagnosticsView* diagnostics_ = nullptr;
   QUndoView* undo_view_ = nullptr;
   RunDocks* run_docks_ = nullptr;
+  AnalysisDocks* analysis_docks_ = nullptr;
+  view3d::View3dPanel* view3d_panel_ = nullptr;
+  View3dLink* view3d_link_ = nullptr;
+  QTabWidget* central_tabs_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QMenu* view_menu_ = nullptr;
   io::SpecItem selected_{io::SpecSection::kModel, -1};

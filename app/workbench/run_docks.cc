@@ -7,16 +7,29 @@
 #include <QToolBar>
 
 #include "app/workbench/run_panel.h"
+#include "widgets/channel_browser.h"
+#include "widgets/monitor_panel.h"
+#include "widgets/run_series_set.h"
 
 namespace flexdyn::workbench {
 
 RunDocks::RunDocks(Document* document, QMainWindow* window)
     : QObject(window), document_(document), window_(window) {
   run_panel_ = new RunPanel(document_, &runs_);
-  runs_dock_ = new QDockWidget(tr("Runs"), window_);
-  runs_dock_->setObjectName(QStringLiteral("runsDock"));
-  runs_dock_->setWidget(run_panel_);
-  window_->addDockWidget(Qt::BottomDockWidgetArea, runs_dock_);
+  runs_dock_ = addDock(tr("Runs"), QStringLiteral("runsDock"), run_panel_, Qt::BottomDockWidgetArea);
+  series_ = new widgets::RunSeriesSet(this);
+  monitors_ = new widgets::MonitorPanel(series_);
+  channels_ = new widgets::ChannelBrowser(series_);
+  QDockWidget* monitors = addDock(tr("Monitors"), QStringLiteral("monitorsDock"), monitors_,
+                                  Qt::RightDockWidgetArea);
+  QDockWidget* channels = addDock(tr("Channels"), QStringLiteral("channelsDock"), channels_,
+                                  Qt::RightDockWidgetArea);
+  window_->tabifyDockWidget(monitors, channels);
+  // A run shows its monitors.
+  connect(&runs_, &RunManager::runStarted, monitors, [monitors]() {
+    monitors->show();
+    monitors->raise();
+  });
 
   QMenu* menu = window_->menuBar()->addMenu(tr("&Run"));
   for (QAction* action : {run_panel_->runAction(), run_panel_->cancelAction(),
@@ -34,14 +47,41 @@ RunDocks::RunDocks(Document* document, QMainWindow* window)
           [this](const QString& text) { window_->statusBar()->showMessage(text, 8000); });
   connect(&runs_, &RunManager::runStarted, this, &RunDocks::onRunStarted);
   connect(&runs_, &RunManager::runFinished, this, &RunDocks::onRunFinished);
+  connect(&runs_, &RunManager::runRemoved, series_, &widgets::RunSeriesSet::removeRun);
+  connect(run_panel_, &RunPanel::runVisibilityChanged, series_, &widgets::RunSeriesSet::setRunVisible);
+  // One time cursor: a click in any plot moves all of them (and the 3-D view, via timeClicked).
+  connect(monitors_, &widgets::MonitorPanel::timeClicked, this, &RunDocks::timeClicked);
+  connect(channels_, &widgets::ChannelBrowser::timeClicked, this, &RunDocks::timeClicked);
+  connect(this, &RunDocks::timeClicked, this, &RunDocks::setTime);
 }
 
 RunDocks::~RunDocks() = default;
 
-QList<QDockWidget*> RunDocks::docks() const { return {runs_dock_}; }
+QDockWidget* RunDocks::addDock(const QString& title, const QString& name, QWidget* widget,
+                               Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, window_);
+  dock->setObjectName(name);
+  dock->setWidget(widget);
+  window_->addDockWidget(area, dock);
+  docks_ << dock;
+  return dock;
+}
 
-void RunDocks::onRunStarted(int id) {}
+void RunDocks::setTime(double t_s) {
+  monitors_->setTimeCursor(t_s);
+  channels_->setTimeCursor(t_s);
+}
 
-void RunDocks::onRunFinished(int id) {}
+void RunDocks::onRunStarted(int id) {
+  const RunRecord* record = runs_.run(id);
+  if (record == nullptr || !record->history) return;
+  // Rows are plotted as they arrive (the set polls live runs 20 times a second).
+  series_->addRun(id, record->name, record->history);
+  series_->setRunLive(id, runs_.isRunning(id));
+}
+
+void RunDocks::onRunFinished(int id) {
+  if (series_->run(id) != nullptr) series_->setRunLive(id, false);  // one final update
+}
 
 }  // namespace flexdyn::workbench

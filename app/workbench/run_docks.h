@@ -13,6 +13,12 @@ class QDockWidget;
 class QMainWindow;
 class QMenu;
 
+namespace flexdyn::widgets {
+class ChannelBrowser;
+class MonitorPanel;
+class RunSeriesSet;
+}  // namespace flexdyn::widgets
+
 namespace flexdyn::workbench {
 
 class RunPanel;
@@ -27,18 +33,33 @@ class RunDocks : public QObject {
   RunManager* runs() { return &runs_; }
   RunPanel* runPanel() { return run_panel_; }
   QDockWidget* runsDock() { return runs_dock_; }
+  widgets::RunSeriesSet* plottedRuns() { return series_; }
+  widgets::MonitorPanel* monitors() { return monitors_; }
+  widgets::ChannelBrowser* channels() { return channels_; }
   /// Every dock added here, for the View menu.
-  QList<QDockWidget*> docks() const;
+  QList<QDockWidget*> docks() const { return docks_; }
+  /// The time shown by the plots' cursors (and, when present, the 3-D view), s.
+  void setTime(double t_s);
+
+ signals:
+  /// A plot was clicked at time t_s (the linked time cursor).
+  void timeClicked(double t_s);
 
  private:
   void onRunStarted(int id);
   void onRunFinished(int id);
+  QDockWidget* addDock(const QString& title, const QString& name, QWidget* widget,
+                       Qt::DockWidgetArea area);
 
   Document* document_;
   QMainWindow* window_;
   RunManager runs_;
   RunPanel* run_panel_ = nullptr;
   QDockWidget* runs_dock_ = nullptr;
+  widgets::RunSeriesSet* series_ = nullptr;
+  widgets::MonitorPanel* monitors_ = nullptr;
+  widgets::ChannelBrowser* channels_ = nullptr;
+  QList<QDockWidget*> docks_;
 };
 
 }  // namespace flexdyn::workbench

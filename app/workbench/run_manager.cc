@@ -55,8 +55,6 @@ struct RunManager::Job : integration::RunObserver {
   std::atomic<bool> cancel{false};
   QElapsedTimer wall;
   integration::RunResult result;
-  std::shared_ptr<const Model> compiled;  // when the worker compiled the snapshot
-  QString compile_errors;
   QFutureWatcher<void> watcher;
 
   void OnProgress(double t, double t_end) override { t_s.store(t, std::memory_order_relaxed); }
@@ -83,40 +81,39 @@ int RunManager::start(const QString& name, std::shared_ptr<const ModelSpec> spec
   record.id = id;
   record.name = name;
   record.spec = std::move(spec);
-  record.model = options.conventional ? nullptr : std::move(model);
   record.options = options;
   record.history = std::make_shared<integration::TimeHistory>();
   record.state = RunState::kRunning;
   record.source_path = source_path;
+  if (!model) {
+    // Compiled here (milliseconds), so that the columns exist before any plot reads the history.
+    CompileOptions compile_options;
+    compile_options.geometric_stiffening = !options.conventional;
+    Diagnostics diagnostics;
+    model = Compile(*record.spec, compile_options, &diagnostics);
+    if (!model || diagnostics.has_errors()) {
+      record.state = RunState::kFailed;
+      record.message = tr("the model does not compile: %1")
+                           .arg(QString::fromStdString(diagnostics.FormatAll()).trimmed());
+      emit runStarted(id);
+      emit runFinished(id);
+      return id;
+    }
+  }
+  record.model = std::move(model);
   // Columns before the rows and before any reader sees the history (time_history.h).
-  if (record.model) record.history->SetColumns(integration::OutputColumns(*record.model));
+  record.history->SetColumns(integration::OutputColumns(*record.model));
 
   auto job = std::make_shared<Job>();
   jobs_[id] = job;
   connect(&job->watcher, &QFutureWatcher<void>::finished, this, [this, id]() { finish(id); });
-  const std::shared_ptr<const ModelSpec> spec_snapshot = record.spec;
   const std::shared_ptr<const Model> shared_model = record.model;
   const std::shared_ptr<integration::TimeHistory> history = record.history;
   const integration::SimulationOptions simulation = options.simulation;
-  const bool conventional = options.conventional;
   Job* raw = job.get();
   job->wall.start();
-  job->watcher.setFuture(QtConcurrent::run(&pool_, [raw, spec_snapshot, shared_model, history,
-                                                     simulation, conventional]() {
-    std::shared_ptr<const Model> model = shared_model;
-    if (!model) {
-      CompileOptions compile_options;
-      compile_options.geometric_stiffening = !conventional;
-      Diagnostics diagnostics;
-      model = Compile(*spec_snapshot, compile_options, &diagnostics);
-      if (!model || diagnostics.has_errors()) {
-        raw->compile_errors = QString::fromStdString(diagnostics.FormatAll());
-        return;
-      }
-      raw->compiled = model;
-      history->SetColumns(integration::OutputColumns(*model));
-    }
-    raw->result = integration::Simulate(model, simulation, history.get(), raw);
+  job->watcher.setFuture(QtConcurrent::run(&pool_, [raw, shared_model, history, simulation]() {
+    raw->result = integration::Simulate(shared_model, simulation, history.get(), raw);
   }));
   emit runStarted(id);
   return id;
@@ -131,11 +128,7 @@ void RunManager::finish(int id) {
   if (it == runs_.end()) return;
   RunRecord& record = it->second;
   record.wall_time_s = job->wall.nsecsElapsed() * 1e-9;
-  if (job->compiled) record.model = job->compiled;
-  if (!job->compile_errors.isEmpty()) {
-    record.state = RunState::kFailed;
-    record.message = tr("the model does not compile: %1").arg(job->compile_errors);
-  } else {
+  {
     const integration::RunResult& result = job->result;
     record.t_reached_s = result.t_reached;
     record.num_steps = result.num_steps;
@@ -152,9 +145,8 @@ void RunManager::finish(int id) {
 int RunManager::rerun(int id) {
   const RunRecord* old = run(id);
   if (old == nullptr || !old->spec) return 0;
-  // The same immutable model when it was shared, so the new run copies nothing.
-  return start(old->name, old->spec, old->options.conventional ? nullptr : old->model,
-               old->options, old->source_path);
+  // The same immutable model, so the new run copies nothing.
+  return start(old->name, old->spec, old->model, old->options, old->source_path);
 }
 
 void RunManager::cancel(int id) {

@@ -39,7 +39,7 @@ struct RunRecord {
   int id = 0;
   QString name;
   std::shared_ptr<const ModelSpec> spec;
-  std::shared_ptr<const Model> model;  ///< nullptr until compiled (conventional runs compile)
+  std::shared_ptr<const Model> model;  ///< what runs (nullptr only if the spec did not compile)
   RunOptions options;
   std::shared_ptr<integration::TimeHistory> history;
   RunState state = RunState::kRunning;
@@ -60,9 +60,9 @@ class RunManager : public QObject {
   /// Cancels every running run and waits for the workers (only at shutdown).
   ~RunManager() override;
 
-  /// Starts a run of `spec`. `model` is the document's compiled model of exactly this spec, shared
-  /// by the run (no copy), or nullptr to compile the snapshot on the worker (needed for
-  /// options.conventional). Returns the run id; the run may fail at once (runFinished follows).
+  /// Starts a run of `spec`. `model` is the compiled model of exactly this spec (and of
+  /// options.conventional), shared by the run (no copy), or nullptr to compile the snapshot here
+  /// first. Returns the run id; the run may fail at once (runFinished follows).
   int start(const QString& name, std::shared_ptr<const ModelSpec> spec,
             std::shared_ptr<const Model> model, const RunOptions& options,
             const QString& source_path);

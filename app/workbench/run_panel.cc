@@ -125,9 +125,10 @@ int RunPanel::startRun() {
     return 0;
   }
   auto spec = std::make_shared<const ModelSpec>(document_->spec());
-  // The document's model is of exactly this spec unless a compile is pending: then the worker
-  // compiles the snapshot itself.
-  std::shared_ptr<const Model> model = document_->isCompiling() ? nullptr : document_->model();
+  // The document's model is of exactly this spec unless a compile is pending (or the run wants
+  // the conventional formulation): then RunManager compiles the snapshot.
+  std::shared_ptr<const Model> model =
+      document_->isCompiling() || options_.conventional ? nullptr : document_->model();
   const QString name = QStringLiteral("%1 #%2")
                            .arg(QString::fromStdString(spec->name.empty() ? "run" : spec->name))
                            .arg(table_->rowCount() + 1);

@@ -415,7 +415,12 @@ bool FindOperatingPoint(const OperatingPointRequest& request, OperatingPoint* op
                                  std::to_string(request.state.size()));
           return false;
         }
+        if (!std::isfinite(request.state_time_s)) {
+          diagnostics->Error(where, "state", "the time of the state must be finite");
+          return false;
+        }
         y0 = request.state;
+        t = request.state_time_s;
         break;
       }
       case OperatingPointRequest::Kind::kEquilibrium: {

@@ -31,7 +31,7 @@ struct OperatingPointRequest {
   enum class Kind {
     kInitialState,  ///< the model's initial state (no option)
     kAtTime,        ///< the state of a nonlinear run of `model` at `at_time_s` (--at-time)
-    kGivenState,    ///< the model state `state`, at t = 0 (--state FILE)
+    kGivenState,    ///< the model state `state` at state_time_s (--state FILE: t = 0)
     kEquilibrium,   ///< a static equilibrium or steady spin found by the engine (--equilibrium)
   };
   std::shared_ptr<const Model> model;  ///< required
@@ -40,6 +40,9 @@ struct OperatingPointRequest {
   /// kGivenState: (model->num_states()) a model state in the order of the `flexdyn-cli simulate`
   /// columns after t (SI, rad; quaternions as q_w..q_z, normalized here).
   Eigen::VectorXd state;
+  /// kGivenState: the time of that state, s (a row of a run: time-varying loads and commands are
+  /// evaluated there). 0 for a state file.
+  double state_time_s = 0.0;
   /// Names the model in diagnostics (the model file's path in the CLI; "" shows as "<model>").
   std::string source_name;
 };

@@ -26,7 +26,7 @@ endif()
 # The workbench (app/workbench): real widgets driven by QTest events.
 if(TARGET flexdyn_workbench)
   foreach(t workbench_edit_test workbench_graph_test workbench_files_test workbench_build_model_test
-            workbench_run_test)
+            workbench_run_test workbench_analysis_test)
     flexdyn_add_gui_test(${t} flexdyn_workbench)
     target_compile_definitions(${t} PRIVATE FLEXDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -35,6 +35,8 @@ if(TARGET flexdyn_workbench)
   add_dependencies(workbench_files_test flexdyn-cli)
   target_compile_definitions(workbench_run_test PRIVATE FLEXDYN_CLI_PATH="$<TARGET_FILE:flexdyn-cli>")
   add_dependencies(workbench_run_test flexdyn-cli)
+  target_compile_definitions(workbench_analysis_test PRIVATE FLEXDYN_CLI_PATH="$<TARGET_FILE:flexdyn-cli>")
+  add_dependencies(workbench_analysis_test flexdyn-cli)
 endif()
 
 # The function-of-time editor (widgets/time_function_editor.h) in the workbench's property form.
@@ -54,4 +56,16 @@ endif()
 if(TARGET flexdyn_view3d AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/view3d_test.cc)
   flexdyn_add_gui_test(view3d_test flexdyn_view3d)
   target_compile_definitions(view3d_test PRIVATE FLEXDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+# The analysis panels' plots (widgets/analysis): one test per tests/gui/analysis_*_test.cc.
+if(TARGET flexdyn_analysis_widgets)
+  file(GLOB analysis_gui_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analysis_*_test.cc)
+  foreach(source ${analysis_gui_tests})
+    get_filename_component(name ${source} NAME_WE)
+    flexdyn_add_gui_test(${name} flexdyn_analysis_widgets)
+    target_compile_definitions(${name} PRIVATE FLEXDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                               FLEXDYN_CLI_PATH="$<TARGET_FILE:flexdyn-cli>")
+    add_dependencies(${name} flexdyn-cli)
+  endforeach()
 endif()

@@ -12,6 +12,9 @@
 #include "app/workbench/run_docks.h"
 #include "app/workbench/run_panel.h"
 #include "app/workbench/spec_commands.h"
+#include "widgets/decimated_curve.h"
+#include "widgets/monitor_panel.h"
+#include "widgets/monitor_plot.h"
 #include "core/integration/simulator.h"
 #include "workbench_test_util.h"
 
@@ -59,6 +62,19 @@ class WorkbenchRunTest : public QObject {
     QVERIFY(runs->isRunning(id));
     const int seen = history->num_rows();
     QVERIFY(QTest::qWaitFor([&] { return history->num_rows() > seen; }, 20000));
+    QVERIFY(runs->isRunning(id));
+    // The monitors plot the rows while the run goes: the H curve grows across polls.
+    flexdyn::widgets::MonitorPlot* h_plot =
+        w->runDocks()->monitors()->plot(flexdyn::widgets::MonitorPanel::Monitor::kAngularMomentum);
+    QVERIFY(h_plot);
+    auto h_samples = [&]() -> size_t {
+      for (auto* curve : h_plot->curves())
+        if (curve->runId() == id) return curve->dataSize();
+      return 0;
+    };
+    QVERIFY(QTest::qWaitFor([&] { return h_samples() >= 2; }, 20000));
+    const size_t plotted = h_samples();
+    QVERIFY(QTest::qWaitFor([&] { return h_samples() > plotted; }, 20000));
     QVERIFY(runs->isRunning(id));
     QVERIFY(QTest::qWaitFor([&] { return PanelOf(w.get())->progressBar()->value() > 0 ||
                                          runs->progressTime(id) > 0; }, 5000));

@@ -9,6 +9,8 @@
 #include <QMessageBox>
 #include <QMouseEvent>
 #include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QVTKOpenGLNativeWidget.h>
 #include <QtTest>
 
 #include "app/workbench/document.h"
@@ -107,6 +109,7 @@ inline int RunTest(QObject* test, int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") && \
         qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))                                        \
       qputenv("QT_QPA_PLATFORM", "offscreen");                                                \
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());                \
     QApplication app(argc, argv);                                                             \
     TestClass test;                                                                           \
     return flexdyn::workbench::test::RunTest(&test, argc, argv);                              \

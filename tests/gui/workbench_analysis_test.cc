@@ -1,0 +1,200 @@
+// The analysis docks (app/workbench/linearization_panel.h, eigen_panel.h): linearizing from the
+// GUI gives what flexdyn-cli gives (eigenvalue table = `eig`, export = `linearize --out`), at the
+// initial state and at the state of a run, and the result goes stale when the model changes.
+#include <QComboBox>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QProcess>
+#include <QPushButton>
+#include <QSortFilterProxyModel>
+#include <QStandardItemModel>
+#include <QTableView>
+#include <QTableWidget>
+
+#include "app/workbench/analysis_docks.h"
+#include "app/workbench/eigen_panel.h"
+#include "app/workbench/linearization_panel.h"
+#include "app/workbench/run_docks.h"
+#include "app/workbench/run_panel.h"
+#include "app/workbench/spec_commands.h"
+#include "app/workbench/transfer_function_panel.h"
+#include "core/io/state_space_file.h"
+#include "workbench_test_util.h"
+
+namespace t = flexdyn::workbench::test;
+using flexdyn::workbench::EigenPanel;
+using flexdyn::workbench::LinearAnalysis;
+using flexdyn::workbench::LinearizationPanel;
+using flexdyn::workbench::MainWindow;
+
+namespace {
+
+QString RunCli(const QStringList& args, int* exit_code = nullptr) {
+  QProcess cli;
+  cli.start(QStringLiteral(FLEXDYN_CLI_PATH), args);
+  cli.waitForFinished(120000);
+  if (exit_code) *exit_code = cli.exitCode();
+  return QString::fromUtf8(cli.readAllStandardOutput());
+}
+
+// CSV rows of numbers after the header.
+QVector<QVector<double>> ParseCsv(const QString& text) {
+  QVector<QVector<double>> rows;
+  const QStringList lines = text.trimmed().split('\n');
+  for (int i = 1; i < lines.size(); ++i) {
+    QVector<double> row;
+    for (const QString& cell : lines[i].split(',')) row << cell.toDouble();
+    rows << row;
+  }
+  return rows;
+}
+
+bool WaitLinearized(LinearAnalysis* analysis, int timeout_ms = 60000) {
+  return QTest::qWaitFor([analysis] { return !analysis->isBusy(); }, timeout_ms) &&
+         analysis->current() != nullptr;
+}
+
+bool Near(double a, double b, double rel = 1e-9, double abs_floor = 1e-9) {
+  return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)) + abs_floor;
+}
+
+}  // namespace
+
+class WorkbenchAnalysisTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  // Linearize at the initial state: the eigenvalue table lists flexdyn-cli eig's values, in
+  // its order, and the export is flexdyn-cli linearize's JSON.
+  void eigenTableEqualsTheCli() {
+    auto w = t::OpenSampleWindow("hub_appendage.yaml");
+    QVERIFY(w);
+    LinearizationPanel* panel = w->analysisDocks()->linearizationPanel();
+    LinearAnalysis* analysis = w->analysisDocks()->analysis();
+    QTest::mouseClick(panel->linearizeButton(), Qt::LeftButton);
+    QVERIFY(WaitLinearized(analysis));
+    QVERIFY2(panel->summaryLabel()->text().contains("states"), qPrintable(panel->summaryLabel()->text()));
+
+    const QVector<QVector<double>> cli = ParseCsv(RunCli({"eig", t::SamplePath("hub_appendage.yaml")}));
+    EigenPanel* eigen = w->analysisDocks()->eigenPanel();
+    QStandardItemModel* table = eigen->tableModel();
+    QCOMPARE(table->rowCount(), cli.size());
+    for (int r = 0; r < cli.size(); ++r) {
+      const int columns[] = {EigenPanel::kRe, EigenPanel::kIm, EigenPanel::kWn, EigenPanel::kFreq, EigenPanel::kZeta};
+      for (int k = 0; k < 5; ++k) {
+        const double shown = table->item(r, columns[k])->data(Qt::UserRole + 1).toDouble();
+        QVERIFY2(Near(shown, cli[r][k]), qPrintable(QString("row %1 column %2: %3 vs %4")
+                                                        .arg(r).arg(k).arg(shown).arg(cli[r][k])));
+      }
+    }
+
+    const QString dir = t::ScratchDir("analysis");
+    QString error;
+    QVERIFY2(analysis->exportTo(dir + "/gui.json", &error), qPrintable(error));
+    int code = -1;
+    RunCli({"linearize", t::SamplePath("hub_appendage.yaml"), "--out", dir + "/cli.json"}, &code);
+    QCOMPARE(code, 0);
+    QFile a(dir + "/gui.json"), b(dir + "/cli.json");
+    QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+    QCOMPARE(a.readAll(), b.readAll());
+  }
+
+  // Selecting a mode lists its participation; the filter keeps matching dominant states.
+  void selectionAndFilter() {
+    auto w = t::OpenSampleWindow("hub_appendage.yaml");
+    QVERIFY(w);
+    LinearAnalysis* analysis = w->analysisDocks()->analysis();
+    w->analysisDocks()->linearizationPanel()->linearize();
+    QVERIFY(WaitLinearized(analysis));
+    EigenPanel* eigen = w->analysisDocks()->eigenPanel();
+    QSignalSpy picked(w->analysisDocks(), &flexdyn::workbench::AnalysisDocks::modeSelected);
+    const int last = eigen->tableModel()->rowCount() - 1;
+    eigen->selectMode(last);
+    QCOMPARE(eigen->selectedMode(), last);
+    QCOMPARE(picked.count(), 1);
+    QCOMPARE(picked.first().first().toInt(), last);
+    QVERIFY(eigen->participation()->rowCount() > 0);
+    eigen->filterEdit()->setText("body.boom.*");
+    QVERIFY(eigen->proxy()->rowCount() > 0);
+    QVERIFY(eigen->proxy()->rowCount() < eigen->tableModel()->rowCount());
+    for (int r = 0; r < eigen->proxy()->rowCount(); ++r)
+      QVERIFY(eigen->proxy()->index(r, EigenPanel::kDominant).data().toString().contains("body.boom."));
+  }
+
+  // "Linearize here" at a time of a run equals flexdyn-cli linearize --at-time (the same run to
+  // that time), and an edit marks the result stale.
+  void linearizeAtARunTime() {
+    auto w = t::OpenSampleWindow("spinning_beam.yaml");
+    QVERIFY(w);
+    flexdyn::workbench::RunPanel* runs_panel = w->runDocks()->runPanel();
+    const int id = runs_panel->startRun();
+    flexdyn::workbench::RunManager* runs = w->runDocks()->runs();
+    QVERIFY(QTest::qWaitFor([&] { return !runs->isRunning(id); }, 60000));
+    const double t_s = 2.0;  // on the output grid of the model's own simulation settings
+    QVERIFY(w->analysisDocks()->linearizationPanel()->linearizeAtRun(id, t_s));
+    LinearAnalysis* analysis = w->analysisDocks()->analysis();
+    QVERIFY(WaitLinearized(analysis));
+    QVERIFY(w->analysisDocks()->linearizationPanel()->summaryLabel()->text().contains("t = 2 s of"));
+
+    const QString dir = t::ScratchDir("analysis_at_time");
+    int code = -1;
+    RunCli({"linearize", t::SamplePath("spinning_beam.yaml"), "--at-time", "2", "--out", dir + "/cli.json"}, &code);
+    QCOMPARE(code, 0);
+    flexdyn::linear::StateSpace cli;
+    flexdyn::Diagnostics diagnostics;
+    QVERIFY(flexdyn::io::ReadStateSpaceJson((dir + "/cli.json").toStdString(), &cli, &diagnostics));
+    const auto& gui = analysis->current()->sys;
+    QCOMPARE(gui.state_names, cli.state_names);
+    const double scale = cli.A.cwiseAbs().maxCoeff();
+    QVERIFY2((gui.A - cli.A).cwiseAbs().maxCoeff() <= 1e-8 * scale,
+             qPrintable(QString::number((gui.A - cli.A).cwiseAbs().maxCoeff())));
+
+    QVERIFY(!analysis->isStale());
+    const auto* mass = flexdyn::io::FindField(flexdyn::io::SpecSection::kBody, "mass");
+    const double m = w->document()->spec().bodies[0].mass;
+    flexdyn::workbench::PushFieldEdit(w->document(), {flexdyn::io::SpecSection::kBody, 0}, *mass, m + 1.0, 0);
+    QVERIFY(analysis->isStale());
+    QVERIFY(w->analysisDocks()->linearizationPanel()->summaryLabel()->text().contains("changed"));
+  }
+
+  // A report type-III transfer function of a controlled model equals flexdyn-cli tf's.
+  void typedTransferFunctionEqualsTheCli() {
+    auto w = t::OpenSampleWindow("three_axis_slew.yaml");
+    QVERIFY(w);
+    LinearAnalysis* analysis = w->analysisDocks()->analysis();
+    w->analysisDocks()->linearizationPanel()->linearize();
+    QVERIFY(WaitLinearized(analysis));
+    QVERIFY(analysis->current()->loop.has_value());
+    flexdyn::workbench::TransferFunctionPanel* panel = w->analysisDocks()->transferFunctionPanel();
+    panel->typeBox()->setCurrentIndex(panel->typeBox()->findData("III"));
+    QVERIFY(panel->inputBox()->count() > 0 && panel->outputBox()->count() > 0);
+    const QString input = panel->inputBox()->itemText(0), output = panel->outputBox()->itemText(0);
+    QVERIFY2(panel->compute("III", input, output), qPrintable(panel->statusLabel()->text()));
+    QCOMPARE(panel->keepCurrent(), 0);
+    QCOMPARE(panel->checked().size(), size_t{1});
+
+    int code = -1;
+    const QString json = RunCli({"tf", t::SamplePath("three_axis_slew.yaml"), "--type", "III",
+                                 "--input", input, "--output", output}, &code);
+    QCOMPARE(code, 0);
+    const QJsonObject cli = QJsonDocument::fromJson(json.toUtf8()).object();
+    const flexdyn::linear::TransferFunction& tf = panel->current()->tf;
+    QCOMPARE(QString::fromStdString(tf.input_name), cli["input"].toString());
+    QCOMPARE(tf.relative_degree, cli["relative_degree"].toInt());
+    QVERIFY(Near(tf.root_gain, cli["root_gain"].toDouble()));
+    QVERIFY(Near(tf.bode_gain, cli["bode_gain"].toDouble()));
+    const QJsonArray poles = cli["poles"].toArray(), zeros = cli["zeros"].toArray();
+    QCOMPARE(tf.poles.size(), poles.size());
+    QCOMPARE(tf.zeros.size(), zeros.size());
+    for (int i = 0; i < poles.size(); ++i) {
+      QVERIFY(Near(tf.poles(i).real(), poles[i].toObject()["re"].toDouble()));
+      QVERIFY(Near(tf.poles(i).imag(), poles[i].toObject()["im"].toDouble()));
+    }
+  }
+};
+
+FLEXDYN_WORKBENCH_TEST_MAIN(WorkbenchAnalysisTest)
+#include "workbench_analysis_test.moc"
