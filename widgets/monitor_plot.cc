@@ -233,7 +233,8 @@ void MonitorPlot::followData() {
 
   if (!log_values_) {
     const double largest = std::max(std::abs(y_lo), std::abs(y_hi));
-    const double floor_span = std::max(kMinimumRelativeSpan * largest, 1e-300);
+    // A quantity that stays exactly zero (a body at rest) gets a unit span, not 1e-300.
+    const double floor_span = largest > 0.0 ? kMinimumRelativeSpan * largest : 2.0;
     if (y_hi - y_lo < floor_span) {
       const double mid = 0.5 * (y_lo + y_hi);
       y_lo = mid - 0.5 * floor_span;

@@ -5,8 +5,10 @@
 #include <QMenuBar>
 
 #include "app/workbench/eigen_panel.h"
+#include "app/workbench/frequency_panel.h"
 #include "app/workbench/linearization_panel.h"
 #include "app/workbench/transfer_function_panel.h"
+#include "widgets/analysis/root_locus_widget.h"
 
 namespace flexdyn::workbench {
 
@@ -18,8 +20,18 @@ AnalysisDocks::AnalysisDocks(Document* document, RunManager* runs, QMainWindow* 
   QDockWidget* eigen = addDock(tr("Eigenvalues"), QStringLiteral("eigenDock"), eigen_);
   tf_ = new TransferFunctionPanel(&analysis_);
   QDockWidget* tf = addDock(tr("Transfer functions"), QStringLiteral("transferFunctionDock"), tf_);
+  frequency_ = new FrequencyPanel(tf_);
+  QDockWidget* frequency = addDock(tr("Frequency response"), QStringLiteral("frequencyDock"), frequency_);
+  root_locus_ = new widgets::RootLocusWidget;
+  QDockWidget* locus = addDock(tr("Root locus"), QStringLiteral("rootLocusDock"), root_locus_);
   window_->tabifyDockWidget(linearization, eigen);
   window_->tabifyDockWidget(linearization, tf);
+  window_->tabifyDockWidget(linearization, frequency);
+  window_->tabifyDockWidget(linearization, locus);
+  // The root locus is of the current transfer function, as the loop L (1 + k L = 0).
+  connect(tf_, &TransferFunctionPanel::currentChanged, this, [this]() {
+    if (tf_->current() != nullptr) root_locus_->setLoop(tf_->current()->siso);
+  });
   linearization->raise();
 
   QMenu* menu = window_->menuBar()->addMenu(tr("&Analysis"));

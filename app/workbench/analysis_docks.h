@@ -1,6 +1,6 @@
 #pragma once
 // The analysis side of the workbench window (issue 12): the document's LinearAnalysis and the
-// Linearization, Eigenvalues and Transfer functions docks, with an "Analysis" menu. The selected mode is offered to
+// Linearization, Eigenvalues, Transfer functions, Frequency response and Root locus docks, with an "Analysis" menu. The selected mode is offered to
 // the 3-D view through modeSelected().
 #include <QList>
 #include <QObject>
@@ -12,10 +12,15 @@
 class QDockWidget;
 class QMainWindow;
 
+namespace flexdyn::widgets {
+class RootLocusWidget;
+}  // namespace flexdyn::widgets
+
 namespace flexdyn::workbench {
 
 class EigenPanel;
 class LinearizationPanel;
+class FrequencyPanel;
 class TransferFunctionPanel;
 
 class AnalysisDocks : public QObject {
@@ -28,6 +33,8 @@ class AnalysisDocks : public QObject {
   LinearizationPanel* linearizationPanel() { return linearization_; }
   EigenPanel* eigenPanel() { return eigen_; }
   TransferFunctionPanel* transferFunctionPanel() { return tf_; }
+  FrequencyPanel* frequencyPanel() { return frequency_; }
+  widgets::RootLocusWidget* rootLocus() { return root_locus_; }
   QList<QDockWidget*> docks() const { return docks_; }
 
  signals:
@@ -43,6 +50,8 @@ class AnalysisDocks : public QObject {
   LinearizationPanel* linearization_ = nullptr;
   EigenPanel* eigen_ = nullptr;
   TransferFunctionPanel* tf_ = nullptr;
+  FrequencyPanel* frequency_ = nullptr;
+  widgets::RootLocusWidget* root_locus_ = nullptr;
   QList<QDockWidget*> docks_;
 };
 

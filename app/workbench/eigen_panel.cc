@@ -1,5 +1,7 @@
 #include "app/workbench/eigen_panel.h"
 
+#include "widgets/analysis/s_plane_plot.h"
+
 #include <QCheckBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -103,11 +105,15 @@ EigenPanel::EigenPanel(LinearAnalysis* analysis, QWidget* parent)
   bottom_layout->setContentsMargins(0, 0, 0, 0);
   bottom_layout->addWidget(new QLabel(tr("Participation of the selected mode (eigenvector, unit norm)")));
   bottom_layout->addWidget(participation_, 1);
+  s_plane_ = new widgets::SPlanePlot;
+  s_plane_->setMinimumHeight(220);
   auto* split = new QSplitter(Qt::Vertical);
   split->addWidget(top);
+  split->addWidget(s_plane_);
   split->addWidget(bottom);
   split->setStretchFactor(0, 3);
-  split->setStretchFactor(1, 1);
+  split->setStretchFactor(1, 3);
+  split->setStretchFactor(2, 1);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(split);
@@ -121,8 +127,11 @@ EigenPanel::EigenPanel(LinearAnalysis* analysis, QWidget* parent)
             if (index == selected_) return;
             selected_ = index;
             showParticipation(index);
+            s_plane_->setSelected(index);
             emit modeSelected(index);
           });
+  // One selection: a pole clicked in the s-plane selects its row.
+  connect(s_plane_, &widgets::SPlanePlot::poleSelected, this, &EigenPanel::selectMode);
   connect(analysis_, &LinearAnalysis::finished, this, [this](bool ok, const QString&) {
     if (ok) rebuild();
   });
@@ -135,6 +144,10 @@ void EigenPanel::rebuild() {
   selected_ = -1;
   const LinearModel* lm = analysis_->current();
   if (lm == nullptr) return;
+  Eigen::VectorXcd poles(static_cast<Eigen::Index>(lm->modes.size()));
+  for (size_t k = 0; k < lm->modes.size(); ++k) poles(static_cast<Eigen::Index>(k)) = lm->modes[k].eigenvalue;
+  s_plane_->setPoles(poles);  // indices = mode indices
+  s_plane_->fitView();
   for (size_t k = 0; k < lm->modes.size(); ++k) {
     const linear::Mode& mode = lm->modes[k];
     QList<QStandardItem*> row;

@@ -1,7 +1,8 @@
 #pragma once
 // The Eigenvalues dock (issue 12 §2): the modes of the current linear model (CR-144020 III-18,
 // III-19) in a sortable, filterable table (re, im, wn, f, zeta, time constant, dominant states,
-// as `flexdyn-cli eig` prints them) and the participation of the selected mode per state. The
+// as `flexdyn-cli eig` prints them), an s-plane plot with a constant-zeta / constant-wn grid
+// sharing the selection with the table, and the participation of the selected mode per state. The
 // selected mode is what the 3-D view animates (modeSelected).
 #include <QWidget>
 
@@ -13,6 +14,10 @@ class QStandardItemModel;
 class QTableView;
 class QTableWidget;
 class QCheckBox;
+
+namespace flexdyn::widgets {
+class SPlanePlot;
+}  // namespace flexdyn::widgets
 
 namespace flexdyn::workbench {
 
@@ -31,6 +36,7 @@ class EigenPanel : public QWidget {
   QSortFilterProxyModel* proxy() const { return proxy_; }
   QLineEdit* filterEdit() const { return filter_; }
   QTableWidget* participation() const { return participation_; }
+  widgets::SPlanePlot* sPlane() const { return s_plane_; }
 
  signals:
   /// A mode was picked (0-based index into LinearModel::modes), e.g. to animate it in 3-D.
@@ -47,6 +53,7 @@ class EigenPanel : public QWidget {
   QLineEdit* filter_;
   QCheckBox* oscillatory_only_;
   QTableWidget* participation_;
+  widgets::SPlanePlot* s_plane_;
   int selected_ = -1;
 };
 

@@ -16,6 +16,7 @@
 
 #include "app/workbench/autosave.h"
 #include "app/workbench/file_controller.h"
+#include "app/workbench/headless_tour.h"
 #include "app/workbench/main_window.h"
 #include "app/workbench/run_docks.h"
 #include "app/workbench/run_panel.h"
@@ -28,6 +29,8 @@
 namespace {
 
 using flexdyn::workbench::Autosaver;
+using flexdyn::workbench::HeadlessOptions;
+using flexdyn::workbench::HeadlessTour;
 using flexdyn::workbench::MainWindow;
 using flexdyn::workbench::RunOptions;
 using flexdyn::workbench::RunPanel;
@@ -91,7 +94,11 @@ int main(int argc, char** argv) {
   QCommandLineOption show("show", "central view: topology or 3d", "VIEW", "topology");
   QCommandLineOption raise("raise", "bring these docks to front (comma-separated: runs, monitors, "
                            "channels, linearization, eigen, transferFunction, properties, ...)", "DOCKS");
-  parser.addOptions({screenshot, autosave, recover, size, run, t_end, show, raise});
+  QCommandLineOption headless("headless", "run the model, linearize it, and save every panel's "
+                              "screenshot and every plot's figures into DIR, then quit", "DIR");
+  QCommandLineOption tf("tf", "--headless: transfer function TYPE:INPUT:OUTPUT (TYPE channel or "
+                        "I..VII; default III:1:1 with controllers, else channel:1:1)", "SPEC");
+  parser.addOptions({screenshot, autosave, recover, size, run, t_end, show, raise, headless, tf});
   parser.process(app);
 
   const QStringList wh = parser.value(size).split('x');
@@ -112,8 +119,24 @@ int main(int argc, char** argv) {
   // saved window geometry (QSettings) wins unless --size is given.
   if (wh.size() == 2 && (parser.isSet(size) || !QSettings().contains("window/geometry")))
     window.resize(wh[0].toInt(), wh[1].toInt());
-  OfferRecovery(&window, parser.isSet(screenshot) ? "no" : parser.value(recover));
+  OfferRecovery(&window, parser.isSet(screenshot) || parser.isSet(headless) ? "no" : parser.value(recover));
 
+  if (parser.isSet(headless)) {
+    HeadlessOptions options;
+    options.output_dir = parser.value(headless);
+    options.t_end_s = parser.isSet(t_end) ? parser.value(t_end).toDouble() : -1.0;
+    options.transfer_function = parser.value(tf);
+    auto* tour = new HeadlessTour(&window, options, &window);
+    const QString dir = options.output_dir;
+    QObject::connect(tour, &HeadlessTour::finished, &window, [tour, &clock, dir](bool ok, const QString& message) {
+      std::fprintf(stderr, "flexdyn --headless: %d files written to %s after %lld ms%s%s\n",
+                   static_cast<int>(tour->written().size()), qPrintable(dir),
+                   static_cast<long long>(clock.elapsed()), ok ? "" : "; failed: ", qPrintable(message));
+      QApplication::exit(ok ? 0 : 1);
+    });
+    tour->start();
+    return app.exec();
+  }
   auto run_started = std::make_shared<bool>(false);
   if (parser.isSet(run)) {
     RunPanel* panel = window.runDocks()->runPanel();
@@ -142,7 +165,7 @@ int main(int argc, char** argv) {
       if (wait_for_run && (!*run_started || window.runDocks()->runs()->numRunning() > 0)) return;
       poll->stop();
       window.topologyView()->fitGraph();
-          const bool ok = window.grab().save(file);
+      const bool ok = window.grab().save(file);
       std::fprintf(stderr, "flexdyn: %s %s after %lld ms\n", ok ? "wrote" : "could not write",
                    qPrintable(file), static_cast<long long>(clock.elapsed()));
       QApplication::exit(ok ? 0 : 1);

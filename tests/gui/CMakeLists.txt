@@ -39,6 +39,14 @@ if(TARGET flexdyn_workbench)
   add_dependencies(workbench_analysis_test flexdyn-cli)
 endif()
 
+# `flexdyn --headless` run as a program (the CI's headless mode).
+if(TARGET flexdyn)
+  flexdyn_add_gui_test(workbench_headless_test Qt5::Gui)
+  target_compile_definitions(workbench_headless_test PRIVATE FLEXDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FLEXDYN_WORKBENCH_PATH="$<TARGET_FILE:flexdyn>" FLEXDYN_CLI_PATH="$<TARGET_FILE:flexdyn-cli>")
+  add_dependencies(workbench_headless_test flexdyn flexdyn-cli)
+endif()
+
 # The function-of-time editor (widgets/time_function_editor.h) in the workbench's property form.
 if(TARGET flexdyn_workbench)
   flexdyn_add_gui_test(time_function_editor_test flexdyn_workbench)

@@ -19,7 +19,12 @@
 #include "app/workbench/linearization_panel.h"
 #include "app/workbench/run_docks.h"
 #include "app/workbench/run_panel.h"
+#include "app/workbench/frequency_panel.h"
 #include "app/workbench/spec_commands.h"
+#include "core/linear/root_locus.h"
+#include "widgets/analysis/bode_plot.h"
+#include "widgets/analysis/root_locus_widget.h"
+#include <qwt_plot_curve.h>
 #include "app/workbench/transfer_function_panel.h"
 #include "core/io/state_space_file.h"
 #include "workbench_test_util.h"
@@ -193,6 +198,61 @@ class WorkbenchAnalysisTest : public QObject {
       QVERIFY(Near(tf.poles(i).real(), poles[i].toObject()["re"].toDouble()));
       QVERIFY(Near(tf.poles(i).imag(), poles[i].toObject()["im"].toDouble()));
     }
+  }
+
+  // The whole analysis flow on a controlled flexible spacecraft: linearize, a type-III loop,
+  // Bode data = flexdyn-cli freqresp, margins = flexdyn-cli margins, root locus poles at a
+  // gain = eig(A - k B C) from the core.
+  void frequencyResponseAndRootLocusEqualTheCli() {
+    const QString model = QStringLiteral(FLEXDYN_SOURCE_DIR) + "/tests/validation/linear/data/hub_flex_pd.yaml";
+    auto w = std::make_unique<MainWindow>(QString(), 0);
+    w->resize(1500, 950);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+    flexdyn::Diagnostics diagnostics;
+    QVERIFY(w->document()->load(model, &diagnostics));
+    w->showStartPage(false);
+    QVERIFY(t::WaitCompiled(w->document()));
+    LinearAnalysis* analysis = w->analysisDocks()->analysis();
+    w->analysisDocks()->linearizationPanel()->linearize();
+    QVERIFY(WaitLinearized(analysis));
+    flexdyn::workbench::TransferFunctionPanel* tf = w->analysisDocks()->transferFunctionPanel();
+    QVERIFY2(tf->compute("III", "1", "1"), qPrintable(tf->statusLabel()->text()));
+    flexdyn::workbench::FrequencyPanel* frequency = w->analysisDocks()->frequencyPanel();
+    QVERIFY(QTest::qWaitFor([&] { return !frequency->isBusy() && !frequency->result().responses.empty(); }, 30000));
+
+    int code = -1;
+    const QVector<QVector<double>> cli = ParseCsv(RunCli({"freqresp", model, "--type", "III", "--input", "1", "--output", "1"}, &code));
+    QCOMPARE(code, 0);
+    QwtPlotCurve* mag = frequency->bode()->magnitudeCurve(0);
+    QwtPlotCurve* phase = frequency->bode()->phaseCurve(0);
+    QCOMPARE(static_cast<int>(mag->dataSize()), cli.size());
+    for (int i = 0; i < cli.size(); i += 7) {
+      QVERIFY(Near(mag->sample(i).x(), cli[i][0], 1e-12, 0.0));
+      QVERIFY(Near(mag->sample(i).y(), cli[i][3], 1e-9, 1e-9));
+      QVERIFY(Near(phase->sample(i).y(), cli[i][4], 1e-9, 1e-9));
+    }
+    const QJsonObject margins = QJsonDocument::fromJson(
+        RunCli({"margins", model, "--type", "III", "--input", "1", "--output", "1"}).toUtf8()).object();
+    QVERIFY(frequency->result().margins.has_value());
+    QVERIFY(Near(frequency->result().margins->gain_margin_dB, margins["gain_margin_dB"].toDouble()));
+    QVERIFY(Near(frequency->result().margins->phase_margin_deg, margins["phase_margin_deg"].toDouble()));
+
+    flexdyn::widgets::RootLocusWidget* locus = w->analysisDocks()->rootLocus();
+    QSignalSpy exact(locus, &flexdyn::widgets::RootLocusWidget::exactPolesShown);
+    locus->setGain(0.7);
+    QVERIFY(exact.wait(10000) || locus->shownPolesExact());
+    QVERIFY(QTest::qWaitFor([&] { return locus->shownPolesExact(); }, 10000));
+    Eigen::VectorXcd shown = locus->shownClosedLoopPoles();
+    Eigen::VectorXcd expected = flexdyn::linear::CalcClosedLoopPoles(tf->current()->siso, 0.7);
+    QCOMPARE(shown.size(), expected.size());
+    auto by_value = [](const std::complex<double>& a, const std::complex<double>& b) {
+      return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
+    };
+    std::sort(shown.data(), shown.data() + shown.size(), by_value);
+    std::sort(expected.data(), expected.data() + expected.size(), by_value);
+    for (int i = 0; i < shown.size(); ++i)
+      QVERIFY(std::abs(shown(i) - expected(i)) <= 1e-8 * std::max(1.0, std::abs(expected(i))));
   }
 };
 
