@@ -7,6 +7,7 @@
 #include "app/workbench/eigen_panel.h"
 #include "app/workbench/frequency_panel.h"
 #include "app/workbench/linearization_panel.h"
+#include "app/workbench/time_response_panel.h"
 #include "app/workbench/transfer_function_panel.h"
 #include "widgets/analysis/root_locus_widget.h"
 
@@ -27,7 +28,10 @@ AnalysisDocks::AnalysisDocks(Document* document, RunManager* runs, QMainWindow* 
   window_->tabifyDockWidget(linearization, eigen);
   window_->tabifyDockWidget(linearization, tf);
   window_->tabifyDockWidget(linearization, frequency);
+  time_response_ = new TimeResponsePanel(&analysis_, runs);
+  QDockWidget* time_response = addDock(tr("Time response"), QStringLiteral("timeResponseDock"), time_response_);
   window_->tabifyDockWidget(linearization, locus);
+  window_->tabifyDockWidget(linearization, time_response);
   // The root locus is of the current transfer function, as the loop L (1 + k L = 0).
   connect(tf_, &TransferFunctionPanel::currentChanged, this, [this]() {
     if (tf_->current() != nullptr) root_locus_->setLoop(tf_->current()->siso);

@@ -1,6 +1,6 @@
 #pragma once
 // The analysis side of the workbench window (issue 12): the document's LinearAnalysis and the
-// Linearization, Eigenvalues, Transfer functions, Frequency response and Root locus docks, with an "Analysis" menu. The selected mode is offered to
+// Linearization, Eigenvalues, Transfer functions, Frequency response, Root locus and Time response docks, with an "Analysis" menu. The selected mode is offered to
 // the 3-D view through modeSelected().
 #include <QList>
 #include <QObject>
@@ -21,6 +21,7 @@ namespace flexdyn::workbench {
 class EigenPanel;
 class LinearizationPanel;
 class FrequencyPanel;
+class TimeResponsePanel;
 class TransferFunctionPanel;
 
 class AnalysisDocks : public QObject {
@@ -34,6 +35,7 @@ class AnalysisDocks : public QObject {
   EigenPanel* eigenPanel() { return eigen_; }
   TransferFunctionPanel* transferFunctionPanel() { return tf_; }
   FrequencyPanel* frequencyPanel() { return frequency_; }
+  TimeResponsePanel* timeResponsePanel() { return time_response_; }
   widgets::RootLocusWidget* rootLocus() { return root_locus_; }
   QList<QDockWidget*> docks() const { return docks_; }
 
@@ -51,6 +53,7 @@ class AnalysisDocks : public QObject {
   EigenPanel* eigen_ = nullptr;
   TransferFunctionPanel* tf_ = nullptr;
   FrequencyPanel* frequency_ = nullptr;
+  TimeResponsePanel* time_response_ = nullptr;
   widgets::RootLocusWidget* root_locus_ = nullptr;
   QList<QDockWidget*> docks_;
 };

@@ -15,6 +15,7 @@
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoView>
 
@@ -69,7 +70,6 @@ MainWindow::MainWindow(const QString& samples_dir, int autosave_ms, QWidget* par
   for (QDockWidget* d : analysis_docks_->docks() + run_docks_->docks())
     if (d != run_docks_->runsDock()) tabifyDockWidget(properties, d);
   properties->raise();
-  resizeDocks({findChild<QDockWidget*>("modelDock")}, {220}, Qt::Horizontal);
   for (QDockWidget* d : run_docks_->docks() + analysis_docks_->docks())
     view_menu_->addAction(d->toggleViewAction());
   view3d_link_ = new View3dLink(document_, run_docks_, analysis_docks_, view3d_panel_, this);
@@ -101,7 +101,14 @@ MainWindow::MainWindow(const QString& samples_dir, int autosave_ms, QWidget* par
   updateTitle();
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  if (!restoreState(settings.value("window/state").toByteArray())) {
+    // First start: dock sizes that fit the contents, applied once the window has its size.
+    QTimer::singleShot(0, this, [this] {
+      resizeDocks({findChild<QDockWidget*>("modelDock")}, {230}, Qt::Horizontal);
+      resizeDocks({findChild<QDockWidget*>("propertiesDock")}, {width() * 2 / 5}, Qt::Horizontal);
+      resizeDocks({run_docks_->runsDock()}, {170}, Qt::Vertical);
+    });
+  }
 }
 
 MainWindow::~MainWindow() = default;

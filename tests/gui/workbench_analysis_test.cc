@@ -21,6 +21,8 @@
 #include "app/workbench/run_panel.h"
 #include "app/workbench/frequency_panel.h"
 #include "app/workbench/spec_commands.h"
+#include "app/workbench/time_response_panel.h"
+#include "widgets/time_history_plot.h"
 #include "core/linear/root_locus.h"
 #include "widgets/analysis/bode_plot.h"
 #include "widgets/analysis/root_locus_widget.h"
@@ -253,6 +255,43 @@ class WorkbenchAnalysisTest : public QObject {
     std::sort(expected.data(), expected.data() + expected.size(), by_value);
     for (int i = 0; i < shown.size(); ++i)
       QVERIFY(std::abs(shown(i) - expected(i)) <= 1e-8 * std::max(1.0, std::abs(expected(i))));
+  }
+
+  // A step response from the Time response dock is flexdyn-cli lsim's, byte for byte, and a
+  // run's channel can be overlaid.
+  void stepResponseEqualsLsim() {
+    const QString model = QStringLiteral(FLEXDYN_SOURCE_DIR) + "/tests/validation/linear/data/hub_flex_pd.yaml";
+    auto w = std::make_unique<MainWindow>(QString(), 0);
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+    flexdyn::Diagnostics diagnostics;
+    QVERIFY(w->document()->load(model, &diagnostics));
+    QVERIFY(t::WaitCompiled(w->document()));
+    LinearAnalysis* analysis = w->analysisDocks()->analysis();
+    w->analysisDocks()->linearizationPanel()->linearize();
+    QVERIFY(WaitLinearized(analysis));
+    flexdyn::workbench::TimeResponsePanel* panel = w->analysisDocks()->timeResponsePanel();
+    flexdyn::workbench::TimeResponsePanel::Setup setup;
+    setup.input = "1";
+    setup.t_final_s = 5.0;
+    setup.dt_s = 0.05;
+    QVERIFY2(panel->compute(setup), qPrintable(panel->statusLabel()->text()));
+    QVERIFY(QTest::qWaitFor([&] { return !panel->isBusy() && panel->response().has_value(); }, 30000));
+    QVERIFY(panel->plot()->seriesCount() >= 1);
+    const QString dir = t::ScratchDir("time_response");
+    QString error;
+    QVERIFY2(panel->exportCsv(dir + "/gui.csv", &error), qPrintable(error));
+    int code = -1;
+    const QString cli = RunCli({"lsim", model, "--input", "1", "--input-signal", "step", "--t-final", "5", "--dt", "0.05"}, &code);
+    QCOMPARE(code, 0);
+    QFile gui(dir + "/gui.csv");
+    QVERIFY(gui.open(QIODevice::ReadOnly));
+    QCOMPARE(QString::fromUtf8(gui.readAll()), cli);
+
+    const int run = w->runDocks()->runPanel()->startRun();
+    QVERIFY(QTest::qWaitFor([&] { return !w->runDocks()->runs()->isRunning(run); }, 30000));
+    QVERIFY(panel->setRunOverlay(run, "H_z"));
+    QVERIFY(!panel->setRunOverlay(run, "no_such_column"));
   }
 };
 

@@ -235,6 +235,8 @@ void BodePlot::rebuild() {
   }
   QwtText title_text = mag_plot_->title();
   title_text.setText(title, QwtText::RichText);
+  // The margin summary wraps in narrow plots and exports instead of being cut off.
+  title_text.setRenderFlags(Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap);
   mag_plot_->setTitle(title_text);
 
   // The frequency axis spans exactly the data; the value axes autoscale.

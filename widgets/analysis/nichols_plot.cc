@@ -172,6 +172,8 @@ void NicholsPlot::rebuild() {
   }
   QwtText title_text = this->title();
   title_text.setText(title, QwtText::RichText);
+  // The margin summary wraps in narrow plots and exports instead of being cut off.
+  title_text.setRenderFlags(Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap);
   setTitle(title_text);
 
   double x1 = phase_lo, x2 = phase_hi, step = 0.0;

@@ -203,6 +203,8 @@ void NyquistPlot::rebuild() {
   }
   QwtText title_text = this->title();
   title_text.setText(title, QwtText::RichText);
+  // The margin summary wraps in narrow plots and exports instead of being cut off.
+  title_text.setRenderFlags(Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap);
   setTitle(title_text);
 
   const double pad_x = 0.05 * (x_hi - x_lo), pad_y = 0.05 * (y_hi - y_lo);
