@@ -24,7 +24,9 @@
 #include "app/workbench/cli_commands.h"
 #include "app/workbench/file_controller.h"
 #include "app/workbench/graph_edit_controller.h"
+#include "app/workbench/linearization_panel.h"
 #include "app/workbench/run_docks.h"
+#include "app/workbench/run_panel.h"
 #include "app/workbench/spec_commands.h"
 #include "app/workbench/view3d_link.h"
 #include "app/workbench/start_page.h"
@@ -73,6 +75,16 @@ MainWindow::MainWindow(const QString& samples_dir, int autosave_ms, QWidget* par
   for (QDockWidget* d : run_docks_->docks() + analysis_docks_->docks())
     view_menu_->addAction(d->toggleViewAction());
   view3d_link_ = new View3dLink(document_, run_docks_, analysis_docks_, view3d_panel_, this);
+  // "Linearize here": the selected run's state at the time cursor of the plots or the 3-D view.
+  QAction* linearize_here = new QAction(tr("Linearize at the &time cursor of the selected run"), this);
+  linearize_here->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F6));
+  connect(linearize_here, &QAction::triggered, this, [this] {
+    const int run = run_docks_->runPanel()->currentRun();
+    if (run == 0 || !analysis_docks_->linearizationPanel()->linearizeAtRun(run, run_docks_->time()))
+      statusBar()->showMessage(tr("Select a finished run of this model in the Runs dock first"), 8000);
+  });
+  for (QMenu* menu : menuBar()->findChildren<QMenu*>())
+    if (menu->title() == tr("&Analysis")) menu->addAction(linearize_here);
   // Picking a mode shows it in 3-D.
   connect(analysis_docks_, &AnalysisDocks::modeSelected, this, [this] { central_tabs_->setCurrentWidget(view3d_panel_); });
 

@@ -68,6 +68,7 @@ QDockWidget* RunDocks::addDock(const QString& title, const QString& name, QWidge
 }
 
 void RunDocks::setTime(double t_s) {
+  time_s_ = t_s;
   monitors_->setTimeCursor(t_s);
   channels_->setTimeCursor(t_s);
 }

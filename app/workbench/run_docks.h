@@ -40,6 +40,8 @@ class RunDocks : public QObject {
   QList<QDockWidget*> docks() const { return docks_; }
   /// The time shown by the plots' cursors (and, when present, the 3-D view), s.
   void setTime(double t_s);
+  /// The last time set by setTime (0 before any), s.
+  double time() const { return time_s_; }
 
  signals:
   /// A plot was clicked at time t_s (the linked time cursor).
@@ -60,6 +62,7 @@ class RunDocks : public QObject {
   widgets::MonitorPanel* monitors_ = nullptr;
   widgets::ChannelBrowser* channels_ = nullptr;
   QList<QDockWidget*> docks_;
+  double time_s_ = 0.0;
 };
 
 }  // namespace flexdyn::workbench
