@@ -87,8 +87,9 @@ void DecimatedCurve::drawSeries(QPainter* painter, const QwtScaleMap& x_map,
   const int num_columns = std::max(1, static_cast<int>(std::ceil(canvas_rect.width())));
   drawn_view_ = {std::min(x_map.s1(), x_map.s2()), std::max(x_map.s1(), x_map.s2()), num_columns};
   if (x_sorted_) {
+    blocks_.Update(y, n, d.positiveOnly());
     DecimateSortedMinMax(x, y, n, drawn_view_.x_lo, drawn_view_.x_hi, num_columns,
-                         d.positiveOnly(), &drawn_);
+                         d.positiveOnly(), &drawn_, &blocks_);
   } else {
     DecimateByIndexMinMax(x, y, n, kChunksPerPixelColumn * num_columns, d.positiveOnly(), &drawn_);
   }

@@ -9,6 +9,7 @@
 #include <qwt_plot_curve.h>
 #include <qwt_series_data.h>
 
+#include "widgets/decimation.h"
 #include "widgets/run_series.h"
 
 namespace flexdyn::widgets {
@@ -74,6 +75,7 @@ class DecimatedCurve : public QwtPlotCurve {
   int run_id_ = -1;
   mutable std::vector<int> drawn_;
   mutable DrawnView drawn_view_;
+  mutable MinMaxBlocks blocks_;  // of the y column, extended as the run grows
 };
 
 }  // namespace flexdyn::widgets

@@ -19,7 +19,61 @@ void AppendGroup(int first, int lowest, int highest, int last, std::vector<int>*
   }
 }
 
+// First, last, lowest and highest drawable sample of a group being scanned.
+struct GroupScan {
+  int first = -1, last = -1, lowest = -1, highest = -1;
+  double y_low = 0.0, y_high = 0.0;
+
+  void Add(const double* y, int j) {
+    const double v = y[j];
+    if (first < 0) {
+      first = lowest = highest = j;
+      y_low = y_high = v;
+    } else if (v < y_low) {
+      lowest = j;
+      y_low = v;
+    } else if (v > y_high) {
+      highest = j;
+      y_high = v;
+    }
+    last = j;
+  }
+  void Scan(const double* y, int from, int to, bool positive_only) {
+    for (int j = from; j < to; ++j)
+      if (Drawable(y[j], positive_only)) Add(y, j);
+  }
+  void Merge(const double* y, const MinMaxBlocks::Block& b) {
+    if (b.first < 0) return;
+    if (first < 0) {
+      *this = GroupScan{};
+      first = b.first;
+      lowest = b.lowest;
+      highest = b.highest;
+      y_low = y[b.lowest];
+      y_high = y[b.highest];
+    } else {
+      if (y[b.lowest] < y_low) y_low = y[lowest = b.lowest];
+      if (y[b.highest] > y_high) y_high = y[highest = b.highest];
+    }
+    last = b.last;
+  }
+};
+
 }  // namespace
+
+void MinMaxBlocks::Update(const double* y, int n, bool positive_only) {
+  if (positive_only != positive_only_) {
+    blocks_.clear();
+    positive_only_ = positive_only;
+  }
+  const int full = n / kSamples;
+  blocks_.reserve(static_cast<size_t>(full));
+  for (int b = static_cast<int>(blocks_.size()); b < full; ++b) {
+    GroupScan scan;
+    scan.Scan(y, b * kSamples, (b + 1) * kSamples, positive_only);
+    blocks_.push_back({scan.first, scan.last, scan.lowest, scan.highest});
+  }
+}
 
 int PixelColumnOf(double x, double x_lo, double x_hi, int num_columns) {
   if (x < x_lo) return -1;
@@ -31,7 +85,8 @@ int PixelColumnOf(double x, double x_lo, double x_hi, int num_columns) {
 }
 
 void DecimateSortedMinMax(const double* x, const double* y, int n, double x_lo, double x_hi,
-                          int num_columns, bool positive_only, std::vector<int>* indices) {
+                          int num_columns, bool positive_only, std::vector<int>* indices,
+                          const MinMaxBlocks* blocks) {
   indices->clear();
   if (n <= 0 || num_columns <= 0) return;
   // Visible samples [begin, end) by binary search on the sorted abscissae.
@@ -44,23 +99,31 @@ void DecimateSortedMinMax(const double* x, const double* y, int n, double x_lo, 
       break;
     }
   }
-  int column = -2, first = -1, last = -1, lowest = -1, highest = -1;
-  for (int i = begin; i < end; ++i) {
-    const double v = y[i];
-    if (!Drawable(v, positive_only)) continue;
-    const int k = PixelColumnOf(x[i], x_lo, x_hi, num_columns);
-    if (k != column) {
-      if (first >= 0) AppendGroup(first, lowest, highest, last, indices);
-      column = k;
-      first = lowest = highest = i;
-    } else if (v < y[lowest]) {
-      lowest = i;
-    } else if (v > y[highest]) {
-      highest = i;
+  // Column by column: the end of each column by binary search (with the same PixelColumnOf, so
+  // the split is exactly the per-sample one), then the column's samples: whole blocks through
+  // their summaries, the ragged ends sample by sample.
+  constexpr int kB = MinMaxBlocks::kSamples;
+  const int num_blocks = blocks != nullptr ? static_cast<int>(blocks->blocks().size()) : 0;
+  int i = begin;
+  while (i < end) {
+    const int column = PixelColumnOf(x[i], x_lo, x_hi, num_columns);
+    const int stop = static_cast<int>(
+        std::partition_point(x + i, x + end,
+                             [&](double xi) { return PixelColumnOf(xi, x_lo, x_hi, num_columns) <= column; }) -
+        x);
+    GroupScan scan;
+    int j = i;
+    const int head_end = std::min(stop, (i + kB - 1) / kB * kB);
+    scan.Scan(y, j, head_end, positive_only);
+    j = head_end;
+    while (j + kB <= stop && j / kB < num_blocks) {
+      scan.Merge(y, blocks->blocks()[static_cast<size_t>(j / kB)]);
+      j += kB;
     }
-    last = i;
+    scan.Scan(y, j, stop, positive_only);
+    if (scan.first >= 0) AppendGroup(scan.first, scan.lowest, scan.highest, scan.last, indices);
+    i = stop;
   }
-  if (first >= 0) AppendGroup(first, lowest, highest, last, indices);
   for (int i = end; i < n; ++i) {  // and leaves at the right edge
     if (Drawable(y[i], positive_only)) {
       indices->push_back(i);

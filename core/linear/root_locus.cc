@@ -10,6 +10,7 @@
 #include "core/linear/balance.h"
 #include "core/linear/frequency_response.h"
 #include "core/linear/hessenberg.h"
+#include "core/linear/locus_continuation.h"
 #include "core/linear/transfer_function.h"
 #include "core/linear/zeros.h"
 
@@ -147,6 +148,20 @@ double RootRadius(const Eigen::VectorXcd& p, const Eigen::VectorXcd& z) {
   return r > 0.0 ? r : 1.0;
 }
 
+// Distance from each root to its nearest other root, (n); infinity for a single root.
+Eigen::VectorXd NearestOtherRoot(const Eigen::VectorXcd& r) {
+  const Eigen::Index n = r.size();
+  Eigen::VectorXd d2 = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = i + 1; j < n; ++j) {
+      const double d = std::norm(r(i) - r(j));
+      d2(i) = std::min(d2(i), d);
+      d2(j) = std::min(d2(j), d);
+    }
+  }
+  return d2.cwiseSqrt();
+}
+
 }  // namespace
 
 Eigen::VectorXcd CalcClosedLoopPoles(const StateSpace& loop, double k) {
@@ -196,6 +211,12 @@ RootLocus CalcRootLocus(const StateSpace& loop, const RootLocusOptions& options)
       k_max = 100.0 / std::abs(tf.root_gain);
     }
   }
+  const auto cancel_requested = [&options]() {
+    return options.cancel_requested && options.cancel_requested();
+  };
+  const auto report_progress = [&options](double fraction) {
+    if (options.progress) options.progress(std::clamp(fraction, 0.0, 1.0));
+  };
   std::vector<double> gains;
   std::vector<Eigen::VectorXcd> roots;
   // k = 0: the open-loop poles from the balanced eigenvalue problem (exact rigid-body zeros)
@@ -205,11 +226,18 @@ RootLocus CalcRootLocus(const StateSpace& loop, const RootLocusOptions& options)
   if (!options.gains.empty()) {
     std::vector<double> user = options.gains;
     std::sort(user.begin(), user.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
-    for (double k : user) {
+    for (size_t i = 0; i < user.size(); ++i) {
+      if (cancel_requested()) {
+        rl.cancelled = true;
+        break;
+      }
+      const double k = user[i];
       if (k == 0.0) continue;
       Eigen::VectorXcd next = PolesAt(ch, k);
+      ++rl.num_eigensolves;
       roots.push_back(MatchRoots(roots.back(), next));
       gains.push_back(k);
+      report_progress(static_cast<double>(i + 1) / static_cast<double>(user.size()));
     }
     // The user's 0 (if any) is the first row already; drop it when not asked for.
     if (std::find(options.gains.begin(), options.gains.end(), 0.0) == options.gains.end()) {
@@ -217,33 +245,61 @@ RootLocus CalcRootLocus(const StateSpace& loop, const RootLocusOptions& options)
       roots.erase(roots.begin());
     }
   } else if (n > 0) {
+    const LocusCorrector corrector(tf.poles, tf.zeros, tf.root_gain);
     double k = 0.0;
     double rho = 2.0;
     double k_first = 1e-8 * k_max;
+    const double log_range = std::log(k_max / k_first);
     int steps = 0;
+    Eigen::VectorXd nearest = NearestOtherRoot(roots.back());
+    Eigen::VectorXcd tangent;    // ds/dk of the last accepted roots (Newton steps only)
+    bool have_tangent = false;
+    Eigen::VectorXcd next_tangent;
     while (k < k_max && steps < options.max_steps) {
+      if (cancel_requested()) {
+        rl.cancelled = true;
+        break;
+      }
       ++steps;
       const double k_try = k == 0.0 ? k_first : std::min(k * rho, k_max);
       const Eigen::VectorXcd& prev = roots.back();
+      // Predictor: the tangent after a Newton step, else the secant through the last two samples.
       Eigen::VectorXcd predicted = prev;
-      if (roots.size() >= 2 && gains[gains.size() - 1] != gains[gains.size() - 2]) {
+      if (have_tangent) {
+        predicted = prev + tangent * (sign * (k_try - k));
+      } else if (roots.size() >= 2 && gains[gains.size() - 1] != gains[gains.size() - 2]) {
         const double frac = (k_try - k) / (gains.back() - gains[gains.size() - 2]);
         predicted = prev + (prev - roots[roots.size() - 2]) * std::min(frac, 4.0);
       }
-      const Eigen::VectorXcd next = MatchRoots(predicted, PolesAt(ch, sign * k_try));
+      const bool forced = k != 0.0 && rho - 1.0 < 1e-9;
+      // Corrector: Newton from the prediction. Converged roots are roots of 1 + k L; the n of
+      // them are the whole set when no two coincide (a duplicate agrees to the Newton tolerance,
+      // 1e-12, so anything closer than 1e-10 is handed to the eigensolve). Each root being its
+      // own branch's continuation is the step bound below (a root that jumped to a neighbour's
+      // place moved by more than max_relative_move of its distance).
+      Eigen::VectorXcd next = predicted;
+      Eigen::VectorXd next_nearest;
+      bool via_newton = k != 0.0 && corrector.usable() &&
+                        corrector.Correct(sign * k_try, &next, &next_tangent);
+      if (via_newton) {
+        next_nearest = NearestOtherRoot(next);
+        for (int i = 0; i < n && via_newton; ++i) {
+          via_newton = next_nearest(i) > 1e-10 * (std::abs(next(i)) + 1e-6 * R);
+        }
+      }
+      if (!via_newton) {
+        next = MatchRoots(predicted, PolesAt(ch, sign * k_try));
+        next_nearest = NearestOtherRoot(next);
+        ++rl.num_eigensolves;
+      }
       // worst move relative to the distance to the nearest other root
       double worst = 0.0;
       for (int i = 0; i < n; ++i) {
-        double nearest = std::numeric_limits<double>::infinity();
-        for (int j = 0; j < n; ++j) {
-          if (j != i) nearest = std::min(nearest, std::abs(prev(i) - prev(j)));
-        }
         const double allowed = options.max_relative_move *
-                               std::max({std::min(nearest, std::abs(prev(i)) + R), 1e-9 * R});
+                               std::max({std::min(nearest(i), std::abs(prev(i)) + R), 1e-9 * R});
         const double move = std::abs(next(i) - prev(i));
         if (std::isfinite(move)) worst = std::max(worst, move / allowed);
       }
-      const bool forced = k != 0.0 && rho - 1.0 < 1e-9;
       if (worst <= 1.0 || forced || k == 0.0) {
         if (k == 0.0 && worst > 1.0) {
           k_first *= 0.1;  // start smaller
@@ -252,7 +308,11 @@ RootLocus CalcRootLocus(const StateSpace& loop, const RootLocusOptions& options)
         k = k_try;
         gains.push_back(sign * k);
         roots.push_back(next);
+        nearest = next_nearest;
+        have_tangent = via_newton;
+        if (via_newton) tangent.swap(next_tangent);
         if (worst < 0.3) rho = std::min(rho * rho, 4.0);
+        report_progress(1.0 + std::log(k / k_max) / log_range);
       } else {
         rho = std::sqrt(rho);
       }
@@ -264,7 +324,8 @@ RootLocus CalcRootLocus(const StateSpace& loop, const RootLocusOptions& options)
 
   // Breakaway points: zeros of L'(s) = -C (sI - A)^-2 B, the transfer function of
   // ([A I; 0 A], [0; B], [-C 0]) -- roots of N'D - N D' without forming polynomials.
-  if (n > 0 && !tf.identically_zero) {
+  if (!rl.cancelled && cancel_requested()) rl.cancelled = true;
+  if (n > 0 && !tf.identically_zero && !rl.cancelled) {
     StateSpace deriv;
     deriv.A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
     deriv.A.topLeftCorner(n, n) = loop.A;

@@ -1,16 +1,22 @@
 #pragma once
 // Root locus of a SISO loop L(s) under negative feedback u = -k y (CR-144020 section III.D.5,
 // eqs. III-71 to III-74): the closed-loop poles are the eigenvalues of
-//   A_cl(k) = A - k / (1 + k D) B C        (never roots of 1 + k P(s)/Q(s)),
-// for k from 0 to +inf (or to -inf, the complementary locus). The loop is first put in
-// controller-Hessenberg form (Q^T B = beta e_1, Q^T A Q upper Hessenberg) so that A_cl(k) stays
-// upper Hessenberg and each gain costs only the Hessenberg QR iteration.
-// Gains are stepped adaptively (no root may move more than a fraction of its distance to the
-// nearest other root per step) and each step's roots are matched to the extrapolated previous
-// ones, so every branch is a continuous curve.
+//   A_cl(k) = A - k / (1 + k D) B C        (never roots of polynomial coefficients P + k Q),
+// for k from 0 to +inf (or to -inf, the complementary locus).
+// Eigensolves use the controller-Hessenberg form (Q^T B = beta e_1, Q^T A Q upper Hessenberg) so
+// that A_cl(k) stays upper Hessenberg and each costs only the Hessenberg QR iteration.
+// Adaptive gains are stepped so that no root moves more than a fraction of its distance to the
+// nearest other root per step. Between steps the roots are continued, not re-solved: each is
+// predicted along its tangent and refined by Newton on 1 + k L(s) = 0 with L in its factored
+// pole/zero form (locus_continuation.h; O(n) per root instead of O(n^3) per gain, and the same
+// roots as the eigensolve to ~1e-13 relative on the 200-state validation loop). The step bound
+// keeps every refined root the continuation of its own branch. The first step, forced (minimal)
+// steps and any gain where Newton fails fall back to the eigensolve, its roots matched to the
+// prediction. User gains (RootLocusOptions::gains) are always eigensolved.
 
 #include <Eigen/Core>
 #include <complex>
+#include <functional>
 #include <vector>
 
 #include "core/linear/state_space.h"
@@ -28,6 +34,13 @@ struct RootLocusOptions {
   /// Largest root displacement per step as a fraction of the distance to its nearest neighbour
   /// (or of the root radius for isolated roots).
   double max_relative_move = 0.1;
+  /// Polled before every gain step (and before the break-away points); returning true stops the
+  /// computation and returns the gains done so far with RootLocus::cancelled set. Empty = never.
+  /// Called on the computing thread.
+  std::function<bool()> cancel_requested;
+  /// Called after every accepted gain with the fraction done in [0, 1] (log |k| over the adaptive
+  /// range, or the share of user gains). Empty = none. Called on the computing thread.
+  std::function<void(double fraction)> progress;
 };
 
 struct BreakawayPoint {
@@ -45,6 +58,10 @@ struct RootLocus {
   double centroid = 0.0;            ///< asymptote centroid (sum p - sum z) / r, rad/s
   std::vector<double> asymptote_angles_deg;  ///< r angles for this sign of k
   std::vector<BreakawayPoint> breakaway_points;  ///< on this locus (k of the requested sign)
+  /// True when RootLocusOptions::cancel_requested stopped the computation: gains/roots hold the
+  /// samples done so far (possibly only k = 0) and breakaway_points is empty.
+  bool cancelled = false;
+  int num_eigensolves = 0;  ///< gains solved by the dense eigensolver (diagnostic)
 };
 
 /// Root locus of the 1-input 1-output loop `loop`.

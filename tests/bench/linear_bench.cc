@@ -90,6 +90,41 @@ void BM_LinearRootLocus(benchmark::State& state) {
 }
 BENCHMARK(BM_LinearRootLocus)->Args({200, 500})->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The full adaptive locus (continuation, break-away points) of the issue-12 loop, the one of
+// tests/bench/analysis_root_locus_bench.cc without the widget: 100 modes, wn log-uniform in
+// 0.1..100 rad/s, zeta 0.001..0.02, random gains, seed 12. Target <= 1 s (issue 12 section 5).
+StateSpace LightlyDampedLoop(int num_modes, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> log_wn(std::log(0.1), std::log(100.0));
+  std::uniform_real_distribution<double> zeta(0.001, 0.02);
+  std::normal_distribution<double> gain(0.0, 1.0);
+  const int n = 2 * num_modes;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n), B(n, 1), C(1, n), D = Eigen::MatrixXd::Zero(1, 1);
+  for (int i = 0; i < num_modes; ++i) {
+    const double wn = std::exp(log_wn(rng)), z = zeta(rng);
+    A(2 * i, 2 * i + 1) = 1.0;
+    A(2 * i + 1, 2 * i) = -wn * wn;
+    A(2 * i + 1, 2 * i + 1) = -2.0 * z * wn;
+    B(2 * i, 0) = 0.0;
+    B(2 * i + 1, 0) = gain(rng);
+    C(0, 2 * i) = gain(rng);
+    C(0, 2 * i + 1) = 0.3 * gain(rng);
+  }
+  return MakeStateSpace(A, B, C, D);
+}
+
+void BM_LinearRootLocusAdaptive(benchmark::State& state) {
+  const StateSpace loop = LightlyDampedLoop(static_cast<int>(state.range(0)) / 2, 12);
+  RootLocus rl;
+  for (auto _ : state) {
+    rl = CalcRootLocus(loop);
+    benchmark::DoNotOptimize(rl.roots.size());
+  }
+  state.counters["gain_samples"] = static_cast<double>(rl.gains.size());
+  state.counters["eigensolves"] = rl.num_eigensolves;
+}
+BENCHMARK(BM_LinearRootLocusAdaptive)->Arg(200)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 void BM_LinearRootLocusUpdate(benchmark::State& state) {
   const StateSpace sys = DenseModalSystem(static_cast<int>(state.range(0)), 2);
   double k = 1.0;

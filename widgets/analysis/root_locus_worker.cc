@@ -59,11 +59,18 @@ RootLocusWorker::~RootLocusWorker() {
 std::uint64_t RootLocusWorker::requestLocus(std::shared_ptr<const linear::StateSpace> loop,
                                             const linear::RootLocusOptions& options) {
   const std::uint64_t generation = ++locus_generation_;
-  locus_thread_->post([this, loop = std::move(loop), options, generation]() {
+  locus_thread_->post([this, loop = std::move(loop), options = options, generation]() mutable {
+    // A newer request or cancelLocus() bumps the generation: the core then stops between two gain
+    // steps instead of finishing a result nobody will see.
+    const auto user_cancel = options.cancel_requested;
+    options.cancel_requested = [this, generation, user_cancel]() {
+      return generation != locus_generation_.load() || (user_cancel && user_cancel());
+    };
     auto result = std::make_shared<LocusResult>();
     result->generation = generation;
     try {
       auto locus = std::make_shared<const linear::RootLocus>(linear::CalcRootLocus(*loop, options));
+      if (locus->cancelled) return;  // superseded or cancelled: nothing to show
       result->interpolation = std::make_shared<const LocusInterpolation>(locus);
       result->locus = std::move(locus);
     } catch (const std::exception& e) {

@@ -5,7 +5,8 @@
 //  - the exact closed-loop poles at a gain (linear::CalcClosedLoopPoles), then the closed-loop
 //    step response at that gain (linear::CalcTimeResponse).
 // Each request returns a generation number; only the newest request's results are emitted
-// (stale ones waiting are never started, stale ones running are dropped when they finish).
+// (stale ones waiting are never started; a stale locus running is stopped by the core's cancel
+// hook, other stale results are dropped when they finish).
 // Results cross threads as shared_ptr<const ...> through queued signals.
 
 #include <QObject>
@@ -63,7 +64,9 @@ class RootLocusWorker : public QObject {
   /// Full locus of `loop` (SISO). Supersedes earlier locus requests.
   std::uint64_t requestLocus(std::shared_ptr<const linear::StateSpace> loop,
                              const linear::RootLocusOptions& options);
-  /// Drops the locus request in flight (its result is not emitted; the core cannot stop it).
+  /// Cancels the locus request in flight: the core stops at its next gain step
+  /// (RootLocusOptions::cancel_requested) and nothing is emitted. A newer requestLocus() cancels
+  /// the older one the same way.
   void cancelLocus();
 
   /// Exact poles at k, matched to `reference` (the approximate poles shown, branch order), then
