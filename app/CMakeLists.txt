@@ -1,7 +1,10 @@
+# The linear-analysis source options and loading, shared by flexdyn-cli and flexdyn-plot.
+add_subdirectory(linear_source)
+
 find_package(CLI11 CONFIG QUIET)
 file(GLOB FLEXDYN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(flexdyn-cli ${FLEXDYN_CLI_SOURCES})
-target_link_libraries(flexdyn-cli PRIVATE flexdyn_core)
+target_link_libraries(flexdyn-cli PRIVATE flexdyn_linear_source flexdyn_core)
 if(TARGET CLI11::CLI11)
   target_link_libraries(flexdyn-cli PRIVATE CLI11::CLI11)
 endif()

@@ -10,6 +10,13 @@ void RegisterValidateCommand(CLI::App& app, int* exit_code);
 void RegisterSimulateCommand(CLI::App& app, int* exit_code);
 void RegisterMakeBeamCommand(CLI::App& app, int* exit_code);
 void RegisterPoseCommand(CLI::App& app, int* exit_code);  // what the 3-D view shows
-void RegisterLinearCommands(CLI::App& app, int* exit_code);  // linearize eig tf freqresp margins rlocus lsim
+// Linear analysis (docs/linear-analysis.md), one file each: cmd_linearize.cc .. cmd_lsim.cc.
+void RegisterLinearizeCommand(CLI::App& app, int* exit_code);
+void RegisterEigCommand(CLI::App& app, int* exit_code);
+void RegisterTfCommand(CLI::App& app, int* exit_code);
+void RegisterFreqrespCommand(CLI::App& app, int* exit_code);
+void RegisterMarginsCommand(CLI::App& app, int* exit_code);
+void RegisterRlocusCommand(CLI::App& app, int* exit_code);
+void RegisterLsimCommand(CLI::App& app, int* exit_code);
 
 }  // namespace flexdyn::cli

@@ -12,7 +12,13 @@ int main(int argc, char** argv) {
   flexdyn::cli::RegisterSimulateCommand(app, &exit_code);
   flexdyn::cli::RegisterMakeBeamCommand(app, &exit_code);
   flexdyn::cli::RegisterPoseCommand(app, &exit_code);
-  flexdyn::cli::RegisterLinearCommands(app, &exit_code);
+  flexdyn::cli::RegisterLinearizeCommand(app, &exit_code);
+  flexdyn::cli::RegisterEigCommand(app, &exit_code);
+  flexdyn::cli::RegisterTfCommand(app, &exit_code);
+  flexdyn::cli::RegisterFreqrespCommand(app, &exit_code);
+  flexdyn::cli::RegisterMarginsCommand(app, &exit_code);
+  flexdyn::cli::RegisterRlocusCommand(app, &exit_code);
+  flexdyn::cli::RegisterLsimCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

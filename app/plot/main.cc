@@ -1,6 +1,8 @@
-// flexdyn-plot: report figures (PNG/SVG/PDF) from a `flexdyn-cli simulate` results CSV, headless.
+// flexdyn-plot: report figures (PNG/SVG/PDF), headless.
 //   flexdyn-plot RESULTS.csv --out-dir DIR [--columns NAME,...] [--format png,svg]
 // Without --columns it writes momentum.<fmt> and energy.<fmt>; with it, columns.<fmt>.
+//   flexdyn-plot bode|nichols|nyquist|rlocus|eig|step SOURCE... --out FILE.png [--data FILE.csv]
+// draws a linear-analysis figure (analysis_command.h) from flexdyn-cli's source options.
 // Exit status: 0 written, 1 input or output problem, 2 bad command line.
 #include <QApplication>
 #include <QCommandLineParser>
@@ -10,6 +12,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "app/plot/analysis_command.h"
 #include "app/plot/figures.h"
 #include "core/io/results_csv.h"
 #include "widgets/plot_export.h"
@@ -65,7 +68,8 @@ int ParseCommandLine(const QApplication& app, Options* options) {
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral(
       "Writes report figures from a flexdyn-cli simulate results CSV.\n"
-      "Default figures: momentum (H, change of H, L) and energy (E, relative change)."));
+      "Default figures: momentum (H, change of H, L) and energy (E, relative change).\n"
+      "Linear-analysis figures: flexdyn-plot bode|nichols|nyquist|rlocus|eig|step --help."));
   parser.addHelpOption();
   parser.addPositionalArgument(QStringLiteral("results"), QStringLiteral("Results CSV file."));
   const QCommandLineOption out_dir({QStringLiteral("o"), QStringLiteral("out-dir")},
@@ -176,6 +180,7 @@ int main(int argc, char** argv) {
   }
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("flexdyn-plot"));
+  if (flexdyn::plot::IsAnalysisCommand(argc, argv)) return flexdyn::plot::RunAnalysisCommand(argc, argv);
   Options options;
   if (const int status = ParseCommandLine(app, &options); status != 0) return status;
   try {

@@ -1,9 +1,11 @@
 // Tests app/plot/figures.cc and the flexdyn-plot program end to end. Independent references:
 // closed forms for synthetic histories (a momentum vector turning about z at a known rate keeps
 // |H| but drifts by 2 |H_xy| sin(a/2); energy decaying linearly), and the pixel size a PNG must
-// have (size_mm / 25.4 * dpi).
+// have (size_mm / 25.4 * dpi). The linear-analysis figures (flexdyn-plot bode .. step) are checked
+// for written, non-blank files and, through --data, for plotting exactly what flexdyn-cli computes.
 #include <QApplication>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QImage>
 #include <QProcess>
@@ -66,6 +68,40 @@ int RunPlot(const QStringList& args, QString* output) {
   if (!process.waitForFinished(60000)) return -1;
   *output = QString::fromLocal8Bit(process.readAll());
   return process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
+}
+
+// The repository root, from this file's path (tests/gui/plot_figures_test.cc).
+QString SourceDir() {
+  return QFileInfo(QStringLiteral(__FILE__)).absoluteDir().filePath(QStringLiteral("../.."));
+}
+
+// flexdyn-cli, built next to flexdyn-plot (build/app/flexdyn-cli, build/app/plot/flexdyn-plot).
+QString CliPath() {
+  return QFileInfo(QStringLiteral(FLEXDYN_PLOT_PATH)).absoluteDir().filePath(QStringLiteral("../flexdyn-cli"));
+}
+
+// The validation loop of docs/linear-analysis.md: Type III of the PD-controlled hub + appendage.
+QStringList LoopSource() {
+  return {QDir(SourceDir()).filePath(QStringLiteral("tests/validation/linear/data/hub_flex_pd.yaml")),
+          QStringLiteral("--type"), QStringLiteral("III"), QStringLiteral("--input"), QStringLiteral("1"),
+          QStringLiteral("--output"), QStringLiteral("1")};
+}
+
+QByteArray ReadAll(const QString& path) {
+  QFile file(path);
+  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+// Share of pixels that are neither white nor transparent.
+double InkedFraction(const QImage& image) {
+  qint64 inked = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const QRgb p = image.pixel(x, y);
+      if (qAlpha(p) > 0 && (qRed(p) < 240 || qGreen(p) < 240 || qBlue(p) < 240)) ++inked;
+    }
+  }
+  return static_cast<double>(inked) / (static_cast<double>(image.width()) * image.height());
 }
 
 }  // namespace
@@ -187,6 +223,82 @@ class PlotFiguresTest : public QObject {
                      &output),
              1);
     QVERIFY(output.contains(QStringLiteral("cannot open")));
+  }
+
+  void analysisFigureIsWritten_data() {
+    QTest::addColumn<QString>("kind");
+    QTest::addColumn<QSize>("png_size");  // 170 mm wide at 200 dpi; default height by kind
+    QTest::newRow("bode") << QStringLiteral("bode") << QSize(1339, 976);
+    QTest::newRow("nichols") << QStringLiteral("nichols") << QSize(1339, 945);
+    QTest::newRow("nyquist") << QStringLiteral("nyquist") << QSize(1339, 945);
+    QTest::newRow("rlocus") << QStringLiteral("rlocus") << QSize(1339, 945);
+    QTest::newRow("eig") << QStringLiteral("eig") << QSize(1339, 945);
+    QTest::newRow("step") << QStringLiteral("step") << QSize(1339, 669);
+  }
+
+  void analysisFigureIsWritten() {
+    QFETCH(QString, kind);
+    QFETCH(QSize, png_size);
+    const QString base = Scratch(QStringLiteral("analysis_") + kind);
+    for (const char* ext : {".png", ".svg", ".pdf", ".csv"}) QFile::remove(base + QLatin1String(ext));
+    QString output;
+    QElapsedTimer timer;
+    timer.start();
+    const int status = RunPlot(QStringList{kind} + LoopSource() +
+                                   QStringList{QStringLiteral("--out"), base + QStringLiteral(".png"),
+                                               QStringLiteral("--out"), base + QStringLiteral(".svg"),
+                                               QStringLiteral("--out"), base + QStringLiteral(".pdf"),
+                                               QStringLiteral("--data"), base + QStringLiteral(".csv")},
+                               &output);
+    QVERIFY2(status == 0, qPrintable(output));
+    qInfo("%s: %lld ms", qPrintable(kind), static_cast<long long>(timer.elapsed()));
+
+    const QImage png(base + QStringLiteral(".png"));
+    QCOMPARE(png.size(), png_size);
+    const double inked = InkedFraction(png);
+    QVERIFY2(inked > 0.01 && inked < 0.5, qPrintable(QString::number(inked)));  // drawn, not a blot
+    // Vector output: Qt writes curves as <path>, and the s-plane's grid and pole crosses (eig has
+    // no other curve) as <polyline>.
+    const QByteArray svg = ReadAll(base + QStringLiteral(".svg"));
+    QVERIFY(svg.contains("<path") || (kind == QLatin1String("eig") && svg.contains("<polyline")));
+    QVERIFY(ReadAll(base + QStringLiteral(".pdf")).startsWith("%PDF"));
+    QVERIFY(ReadAll(base + QStringLiteral(".csv")).count('\n') > 2);  // header and data rows
+  }
+
+  // What the Bode plot draws is flexdyn-cli freqresp's response of the same source, to the byte.
+  void bodeDataIsTheCliFrequencyResponse() {
+    if (!QFileInfo::exists(CliPath())) QSKIP("flexdyn-cli is not built");
+    const QString data = Scratch(QStringLiteral("bode_data.csv"));
+    const QString cli = Scratch(QStringLiteral("cli_freqresp.csv"));
+    QString output;
+    QCOMPARE(RunPlot(QStringList{QStringLiteral("bode")} + LoopSource() +
+                         QStringList{QStringLiteral("--out"), Scratch(QStringLiteral("bode_data.svg")),
+                                     QStringLiteral("--data"), data},
+                     &output),
+             0);
+    QProcess process;
+    process.start(CliPath(), QStringList{QStringLiteral("freqresp")} + LoopSource() +
+                                 QStringList{QStringLiteral("--out"), cli});
+    QVERIFY(process.waitForFinished(60000));
+    QCOMPARE(process.exitCode(), 0);
+    const QByteArray expected = ReadAll(cli);
+    QVERIFY(expected.startsWith("w_rad_s,re,im,mag_dB,phase_deg\n"));
+    QCOMPARE(ReadAll(data), expected);
+  }
+
+  void analysisCommandLineProblemsAreReported() {
+    QString output;
+    QCOMPARE(RunPlot(QStringList{QStringLiteral("bode")} + LoopSource(), &output), 2);  // no --out
+    QCOMPARE(RunPlot({QStringLiteral("nyquist"), QStringLiteral("missing.yaml"), QStringLiteral("--out"),
+                      Scratch(QStringLiteral("missing.png"))},
+                     &output),
+             1);
+    QVERIFY2(output.contains(QStringLiteral("flexdyn-plot nyquist: error: cannot read the model")),
+             qPrintable(output));
+    QCOMPARE(RunPlot(QStringList{QStringLiteral("step")} + LoopSource() +
+                         QStringList{QStringLiteral("--out"), Scratch(QStringLiteral("step.gif"))},
+                     &output),
+             1);  // unknown extension
   }
 };
 
