@@ -8,7 +8,9 @@
 #include "app/cli/commands.h"
 #include "core/integration/simulator.h"
 #include "core/io/model_file.h"
+#include "core/io/results_csv.h"
 #include "core/io/results_writer.h"
+#include "core/io/state_file.h"
 #include "core/io/units.h"
 #include "core/model/model.h"
 
@@ -101,6 +103,8 @@ void RegisterSimulateCommand(CLI::App& app, int* exit_code) {
         max_step{"max_step", io::kTime};
     std::string method;
     bool conventional = false;
+    std::string initial_state, restart;
+    SettingOption at{"t_end", io::kTime};  // a time, checked like t_end (finite, > 0)
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("MODEL", args->model, "model file (.yaml)")->required();
@@ -116,6 +120,13 @@ void RegisterSimulateCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--conventional", args->conventional,
                 "report's formulation: no geometric stiffening");
   cmd->add_option("--out", args->out, "results CSV (default: MODEL name + .csv)");
+  cmd->add_option("--initial-state", args->initial_state,
+                  "start at t = 0 from this state (one value per state, the results columns "
+                  "after t; as linearize --state)");
+  cmd->add_option("--restart", args->restart,
+                  "continue the run in this results CSV (of this model) from its last row, or "
+                  "from the row at or before --at; the output starts with that row");
+  args->at.option = cmd->add_option("--at", args->at.text, "--restart: the time to continue from, s");
   cmd->callback([args, exit_code] {
     // Command-line values first: each gets the model file's checks.
     bool values_ok = true;
@@ -165,6 +176,62 @@ void RegisterSimulateCommand(CLI::App& app, int* exit_code) {
       out = args->model;
       const size_t dot = out.rfind('.');
       out = (dot == std::string::npos ? out : out.substr(0, dot)) + ".csv";
+    }
+    if (!args->initial_state.empty() && !args->restart.empty()) {
+      std::cerr << "flexdyn-cli: error: give --initial-state or --restart, not both\n";
+      *exit_code = 2;
+      return;
+    }
+    if (args->at.given() && args->restart.empty()) {
+      std::cerr << "flexdyn-cli: error: --at is the time of a --restart\n";
+      *exit_code = 2;
+      return;
+    }
+    if (!args->initial_state.empty()) {
+      Diagnostics diags;
+      if (!io::ReadStateFile(args->initial_state, model->num_states(), SourceLoc{args->model},
+                             "--initial-state", &sim.initial_state, &diags)) {
+        std::cerr << diags.FormatAll();
+        *exit_code = 1;
+        return;
+      }
+    }
+    if (!args->restart.empty()) {
+      if (args->at.given() && !args->at.Read()) {
+        *exit_code = 2;
+        return;
+      }
+      Diagnostics diags;
+      const std::optional<io::ResultsTable> table = io::ReadResultsCsv(args->restart, &diags);
+      if (!table) {
+        std::cerr << diags.FormatAll();
+        *exit_code = 1;
+        return;
+      }
+      if (table->names() != integration::OutputColumns(*model)) {
+        std::cerr << "flexdyn-cli: error: --restart " << args->restart << ": its columns are not "
+                  << "the outputs of " << args->model << " (a results CSV of this model is needed)\n";
+        *exit_code = 1;
+        return;
+      }
+      const std::unique_ptr<integration::TimeHistory> previous = io::ToTimeHistory(*table);
+      if (previous->num_rows() == 0) {
+        std::cerr << "flexdyn-cli: error: --restart " << args->restart << ": no rows\n";
+        *exit_code = 1;
+        return;
+      }
+      const int row = args->at.given() ? previous->RowAtOrBefore(args->at.value) : previous->num_rows() - 1;
+      const Eigen::VectorXd values = previous->Row(row);
+      sim.t_start = values(0);
+      sim.initial_state = values.segment(1, model->num_states());
+      if (!(sim.t_start < sim.t_end)) {
+        std::cerr << "flexdyn-cli: error: --restart " << args->restart << ": the run continues from t = "
+                  << sim.t_start << " s, not before t_end = " << sim.t_end << " s (give a later --t-end)\n";
+        *exit_code = 2;
+        return;
+      }
+      std::cerr << "simulate: continuing from t = " << sim.t_start << " s (row " << row << " of "
+                << args->restart << ")\n";
     }
     integration::TimeHistory history;
     StderrProgress progress;

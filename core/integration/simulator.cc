@@ -419,7 +419,20 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
   ctx.observer = observer;
 
   const int n = model.num_states();
-  Eigen::VectorXd y = model.initial_state();
+  if (options.initial_state.size() != 0 && options.initial_state.size() != n) {
+    result.status = RunStatus::kFailed;
+    result.message = "the initial state has " + std::to_string(options.initial_state.size()) +
+                     " values, the model has " + std::to_string(n) + " states";
+    return result;
+  }
+  if (!(std::isfinite(options.t_start) && options.t_start < options.t_end)) {
+    result.status = RunStatus::kFailed;
+    result.message = "the run must start before t_end = " + TimeText(options.t_end) +
+                     " s (t_start = " + TimeText(options.t_start) + " s)";
+    return result;
+  }
+  const double t0 = options.t_start;
+  Eigen::VectorXd y = options.initial_state.size() == n ? options.initial_state : model.initial_state();
   // Discrete controller update at t (sample hits, PWM pulse ends): evaluates the signals at
   // (t, y) and replaces the held states; the integrator is restarted afterwards.
   const control::ControlSystem* control = model.control();
@@ -458,22 +471,22 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
     return false;
   };
   dynamics::EvalStatus status;
-  if (control != nullptr && control->HasSampleHit(0.0)) status = discrete_update(0.0);
-  // Row at t = 0 (also checks that the initial state evaluates).
-  if (status.ok) status = dynamics::CalcStateDerivative(model, 0.0, y, &ws, &ctx.ydot);
+  if (control != nullptr && control->HasSampleHit(t0)) status = discrete_update(t0);
+  // Row at t0 (also checks that the initial state evaluates).
+  if (status.ok) status = dynamics::CalcStateDerivative(model, t0, y, &ws, &ctx.ydot);
   if (status.ok && !(y.allFinite() && ctx.ydot.allFinite())) {
     status.ok = false;
     status.message = y.allFinite()
                          ? FirstNonFinite(ctx.ydot, model.state_names(), "the derivative of state")
                          : FirstNonFinite(y, model.state_names(), "state");
-    status.message += " at t = 0 s";
+    status.message += " at t = " + TimeText(t0) + " s";
   }
   if (!status.ok) {
     result.status = RunStatus::kFailed;
     result.message = status.message;
     return result;
   }
-  if (!append_row(0.0)) return result;
+  if (!append_row(t0)) return result;
   if (n == 0) return result;
 
   SUNContext sunctx = nullptr;
@@ -484,7 +497,7 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
   void* mem = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, sunctx);
   std::string cvode_message;
   CVodeSetErrHandlerFn(mem, ErrorHandler, &cvode_message);
-  CVodeInit(mem, Rhs, 0.0, nv);
+  CVodeInit(mem, Rhs, t0, nv);
   CVodeSetUserData(mem, &ctx);
   CVodeSStolerances(mem, options.rtol, options.atol);
   // CVODE returns every kStepsPerCheck steps, so that the progress guard can look;
@@ -509,9 +522,12 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
   // one: the last row is at t_end even when output_step is far longer.
   const long num_outputs =
       std::max(1L, static_cast<long>(std::ceil(options.t_end / options.output_step - 1e-9)));
-  double t = 0.0;
+  // A restart continues on the grid of the run from 0: the first output after t0.
+  const long first_output =
+      std::max(1L, static_cast<long>(std::floor(t0 / options.output_step + 1e-9)) + 1);
+  double t = t0;
   std::string guard_message;
-  for (long i = 1; i <= num_outputs; ++i) {
+  for (long i = first_output; i <= num_outputs; ++i) {
     const double t_out = std::min(options.t_end, static_cast<double>(i) * options.output_step);
     ProgressGuard guard(options, counts, t, t_out);
     // Integrate to t_out. CVODE's stop time is the next event -- a controller's sample hit or

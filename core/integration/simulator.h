@@ -22,6 +22,14 @@ struct SimulationOptions {
   /// Integrator steps allowed per output interval. A run whose step size would need more than
   /// this to reach the next output time is stopped early, with a message (see Simulate).
   long max_num_steps = 10000000;
+  /// Start of the run, s (restart: the time of the row continued from). Output rows are on the
+  /// grid t_start, then the multiples of output_step after it (as the run from 0 had them).
+  double t_start = 0.0;
+  /// The state at t_start (Model::num_states(), the order of the results columns after t), or
+  /// empty for the model's consistent initial state. Loop models: the dependent speeds follow.
+  /// Discrete controller states are re-sampled at t_start when it is a sample hit (a restart
+  /// there continues the run exactly); between hits they start from their initial values.
+  Eigen::VectorXd initial_state;
 
   static SimulationOptions FromSpec(const SimulationSpec& spec);
 };
