@@ -20,6 +20,7 @@ const Group kGroups[] = {
     {io::SpecSection::kSensor, "Sensors"},      {io::SpecSection::kWheel, "Wheels"},
     {io::SpecSection::kLoad, "Loads"},          {io::SpecSection::kController, "Controllers"},
     {io::SpecSection::kSurface, "Surfaces"},     {io::SpecSection::kGeometry, "Geometry"},
+    {io::SpecSection::kThermal, "Thermal"},
 };
 
 }  // namespace
@@ -39,8 +40,13 @@ ModelTree::ModelTree(QWidget* parent) : QTreeWidget(parent) {
 void ModelTree::setSpec(const ModelSpec& spec) {
   updating_ = true;
   QSet<QString> collapsed;
-  for (int i = 0; i < topLevelItemCount(); ++i)
-    if (!topLevelItem(i)->isExpanded()) collapsed.insert(topLevelItem(i)->text(0));
+  for (int i = 0; i < topLevelItemCount(); ++i) {
+    QTreeWidgetItem* top = topLevelItem(i);
+    if (!top->isExpanded()) collapsed.insert(top->text(0));
+    if (top->text(0) == "Controllers")
+      for (int k = 0; k < top->childCount(); ++k)
+        if (!top->child(k)->isExpanded()) collapsed.insert("controllers[" + top->child(k)->text(0) + "]");
+  }
   io::SpecItem selected{io::SpecSection::kModel, -2};
   if (!selectedItems().isEmpty() && selectedItems().front()->data(0, kSectionRole).isValid())
     selected = {static_cast<io::SpecSection>(selectedItems().front()->data(0, kSectionRole).toInt()),
@@ -80,7 +86,21 @@ void ModelTree::setSpec(const ModelSpec& spec) {
         text = QString::fromStdString(spec.bodies[body].name + " #" + std::to_string(shape + 1));
         details = QString::fromStdString(std::get<std::string>(io::FindField(g.section, "type")->get(spec, i)));
       }
-      add_item(group, text, details, g.section, i);
+      if (g.section == io::SpecSection::kThermal) {
+        text = QString::fromStdString(spec.thermal[i].body + " #" + std::to_string(i + 1));
+        details = spec.thermal[i].law == ThermalSpec::Law::kCommand ? "command" : "sun angle";
+      }
+      if (g.section == io::SpecSection::kController)
+        details = QString("%1 blocks").arg(spec.controllers[i].blocks.size());
+      QTreeWidgetItem* row = add_item(group, text, details, g.section, i);
+      // A controller's blocks under it (kControllerBlock, numbered over all controllers).
+      if (g.section == io::SpecSection::kController) {
+        const std::vector<control::BlockSpec>& blocks = spec.controllers[i].blocks;
+        for (size_t b = 0; b < blocks.size(); ++b)
+          add_item(row, QString::fromStdString(blocks[b].name), control::BlockTypeName(blocks[b].type),
+                   io::SpecSection::kControllerBlock, io::ControllerBlockIndex(spec, i, static_cast<int>(b)));
+        row->setExpanded(!collapsed.contains("controllers[" + row->text(0) + "]"));
+      }
     }
     group->setExpanded(!collapsed.contains(group->text(0)));
   }

@@ -7,10 +7,14 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QMap>
+#include <QPushButton>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
+#include "widgets/matrix_editor.h"
 #include "widgets/quantity_spin_box.h"
 #include "widgets/time_function_editor.h"
 
@@ -49,6 +53,7 @@ std::vector<const io::FieldDescriptor*> PropertyForm::applicableFields(const Mod
 
 void PropertyForm::clearItem() {
   has_item_ = false;
+  spec_ = nullptr;
   fields_.clear();
   editors_.clear();
   discardBody();
@@ -64,6 +69,7 @@ void PropertyForm::showItem(const ModelSpec& spec, const io::SpecItem& item) {
   }
   const bool same_item = has_item_ && item == item_;
   item_ = item;
+  spec_ = &spec;
   has_item_ = true;
   title_->setText(QString::fromStdString(io::ItemPath(spec, item)));
   if (same_item && applicableFields(spec) == fields_) refresh(spec);
@@ -112,15 +118,12 @@ QWidget* PropertyForm::makeEditor(const io::FieldDescriptor& field, const ModelS
       editor = check;
       break;
     }
-    case io::FieldKind::kText: {
-      auto* line = new QLineEdit;
-      connect(line, &QLineEdit::editingFinished, this, [line, emit_edit] {
-        if (line->isModified()) emit_edit(line->text().trimmed().toStdString(), 0);
-        line->setModified(false);
-      });
-      editor = line;
+    case io::FieldKind::kText:
+      editor = makeTextEditor(f);
       break;
-    }
+    case io::FieldKind::kMatrix:
+      editor = makeMatrixEditor(f);
+      break;
     case io::FieldKind::kChoice: {
       auto* combo = new QComboBox;
       for (const std::string& c : io::FieldChoices(field, spec)) combo->addItem(QString::fromStdString(c));
@@ -165,6 +168,117 @@ QWidget* PropertyForm::makeEditor(const io::FieldDescriptor& field, const ModelS
   editor->setObjectName(editor->objectName().isEmpty() ? QString::fromStdString(field.key)
                                                        : editor->objectName());
   return editor;
+}
+
+// Free text, or text in the file's syntax (field->parse): checked by the reader's code when the
+// edit is finished; bad text stays (red, the reader's message) and changes nothing.
+QWidget* PropertyForm::makeTextEditor(const io::FieldDescriptor* f) {
+  auto* line = new QLineEdit;
+  connect(line, &QLineEdit::editingFinished, this, [this, line, f] {
+    if (!line->isModified() || refreshing_) return;
+    const std::string text = line->text().trimmed().toStdString();
+    io::FieldValue value = text;
+    if (f->parse) {
+      std::string error, hint;
+      if (!io::ParseItemFieldText(*f, spec_, item_.index, text, &value, &error, &hint)) {
+        const QString message = QString::fromStdString(error + (hint.empty() ? "" : " (" + hint + ")"));
+        line->setStyleSheet("QLineEdit { background: #ffd6d6; }");
+        line->setToolTip(message);
+        emit inputError(message);
+        return;
+      }
+      line->setStyleSheet("");
+      line->setToolTip(QString::fromStdString(f->help));
+      emit inputError(QString());
+    }
+    line->setModified(false);
+    emit fieldEdited(item_, f, value, 0);
+  });
+  return line;
+}
+
+// A matrix: its shape as a summary, "Edit as table..." and, for side-file data, a path box with
+// a file picker whose file is read and checked by the reader before anything is applied.
+QWidget* PropertyForm::makeMatrixEditor(const io::FieldDescriptor* f) {
+  auto* editor = new QWidget;
+  auto* column = new QVBoxLayout(editor);
+  column->setContentsMargins(0, 0, 0, 0);
+  auto* row = new QHBoxLayout;
+  auto* summary = new QLabel;
+  summary->setObjectName("summary");
+  row->addWidget(summary, 1);
+  auto* table = new QPushButton("Edit as table...");
+  table->setObjectName("editTable");
+  row->addWidget(table);
+  column->addLayout(row);
+  connect(table, &QPushButton::clicked, this, [this, f] { openMatrixEditor(f->key); });
+  if (f->load_file) {
+    auto* file_row = new QHBoxLayout;
+    auto* path = new QLineEdit;
+    path->setObjectName("path");
+    path->setPlaceholderText("side file (plain SI numbers), relative to the model file");
+    file_row->addWidget(path, 1);
+    auto* browse = new QPushButton("Browse...");
+    browse->setObjectName("browse");
+    file_row->addWidget(browse);
+    column->addLayout(file_row);
+    auto* status = new QLabel;
+    status->setObjectName("fileStatus");
+    status->setWordWrap(true);
+    status->hide();
+    column->addWidget(status);
+    connect(path, &QLineEdit::editingFinished, this, [this, f, path] {
+      if (path->isModified() && !path->text().trimmed().isEmpty()) loadSideFile(f->key, path->text().trimmed());
+      path->setModified(false);
+    });
+    connect(browse, &QPushButton::clicked, this, [this, f, path] {
+      const QString dir = spec_ ? QFileInfo(QString::fromStdString(spec_->source_file)).absolutePath() : QString();
+      const QString file = QFileDialog::getOpenFileName(this, "Side file", dir, "Matrix files (*.txt *.csv *.dat);;All files (*)");
+      if (file.isEmpty()) return;
+      path->setText(file);
+      loadSideFile(f->key, file);
+    });
+  }
+  return editor;
+}
+
+const io::FieldDescriptor* PropertyForm::shownField(const std::string& key) const {
+  for (const io::FieldDescriptor* f : fields_)
+    if (f->key == key) return f;
+  return nullptr;
+}
+
+MatrixEditor* PropertyForm::openMatrixEditor(const std::string& key) {
+  const io::FieldDescriptor* f = shownField(key);
+  if (f == nullptr || f->kind != io::FieldKind::kMatrix || spec_ == nullptr) return nullptr;
+  const io::SpecItem item = item_;
+  const Eigen::MatrixXd old = std::get<io::MatrixValue>(f->get(*spec_, item.index)).value;
+  auto* dialog = new MatrixEditor(QString::fromStdString(io::ItemPath(*spec_, item) + "." + f->label), old,
+                                  f->dimension, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QDialog::accepted, this, [this, dialog, f, item, old] {
+    const io::MatrixValue edited{dialog->matrix()};
+    if (dialog->isValid() && !(edited == io::MatrixValue{old})) emit fieldEdited(item, f, edited, 0);
+  });
+  dialog->open();
+  return dialog;
+}
+
+bool PropertyForm::loadSideFile(const std::string& key, const QString& path) {
+  const io::FieldDescriptor* f = shownField(key);
+  if (f == nullptr || !f->load_file || spec_ == nullptr) return false;
+  QLabel* status = editorFor(key)->findChild<QLabel*>("fileStatus");
+  io::FieldValue value;
+  std::string error, hint;
+  const bool ok = f->load_file(*spec_, item_.index, path.toStdString(), &value, &error, &hint);
+  const QString message = ok ? QString("read %1 %2").arg(path, QString::fromStdString(io::FormatFieldValue(*f, value)))
+                             : QString::fromStdString(error + (hint.empty() ? "" : " (" + hint + ")"));
+  status->setText(message);
+  status->setStyleSheet(ok ? "" : "QLabel { color: #b00000; }");
+  status->show();
+  emit inputError(ok ? QString() : message);
+  if (ok && !(value == f->get(*spec_, item_.index))) emit fieldEdited(item_, f, value, 0);
+  return ok;
 }
 
 void PropertyForm::discardBody() {
@@ -239,6 +353,11 @@ void PropertyForm::refresh(const ModelSpec& spec) {
       }
       if (combo->findText(text) < 0) combo->addItem(text);
       combo->setCurrentText(text);
+    } else if (f.kind == io::FieldKind::kMatrix) {
+      const Eigen::MatrixXd& m = std::get<io::MatrixValue>(v).value;
+      QString text = QString("%1 x %2").arg(m.rows()).arg(m.cols());
+      if (m.size() > 0) text += QString(", |max| %1").arg(m.cwiseAbs().maxCoeff(), 0, 'g', 4);
+      editor->findChild<QLabel*>("summary")->setText(text);
     } else if (auto* function = qobject_cast<TimeFunctionEditor*>(editor)) {
       function->setTimeSpan(spec.simulation.t_end);
       function->setValue(v);  // in place: rows are rebuilt only for another type

@@ -12,6 +12,8 @@ class QVBoxLayout;
 
 namespace flexdyn::widgets {
 
+class MatrixEditor;
+
 class PropertyForm : public QWidget {
   Q_OBJECT
  public:
@@ -31,6 +33,13 @@ class PropertyForm : public QWidget {
   QWidget* editorFor(const std::string& key) const;
   /// Selects and focuses the editor of a field (a diagnostic was clicked).
   void focusField(const std::string& key);
+  /// The table editor of a kMatrix field, opened (window-modal, not blocking) as its "Edit as
+  /// table" button does; accepting it emits fieldEdited once. Null if the field is not shown.
+  MatrixEditor* openMatrixEditor(const std::string& key);
+  /// Loads a side file into a kMatrix field with a file picker, as typing `path` in its path box
+  /// does: the reader's checks; a bad file is reported (inputError, the field's status line) and
+  /// not applied. Returns whether the file was applied.
+  bool loadSideFile(const std::string& key, const QString& path);
 
  signals:
   /// The user set a field. `session` > 0: part of a continuing drag (merge).
@@ -43,9 +52,15 @@ class PropertyForm : public QWidget {
   void discardBody();
   void refresh(const ModelSpec& spec);
   QWidget* makeEditor(const io::FieldDescriptor& field, const ModelSpec& spec);
+  QWidget* makeTextEditor(const io::FieldDescriptor* field);
+  QWidget* makeMatrixEditor(const io::FieldDescriptor* field);
+  const io::FieldDescriptor* shownField(const std::string& key) const;
   std::vector<const io::FieldDescriptor*> applicableFields(const ModelSpec& spec) const;
 
   io::SpecItem item_;
+  /// The spec last shown (the Document's, which outlives the form's use of it); for checks that
+  /// depend on the item (a vector of N modes) and for the matrix editors' current values.
+  const ModelSpec* spec_ = nullptr;
   bool has_item_ = false;
   bool refreshing_ = false;
   std::vector<const io::FieldDescriptor*> fields_;

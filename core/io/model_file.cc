@@ -24,6 +24,7 @@
 #include "core/io/model_file_control.h"
 #include "core/io/model_file_environment.h"
 #include "core/io/model_file_geometry.h"
+#include "core/io/spec_field_parse.h"
 #include "core/io/units.h"
 #include "core/io/yaml_section.h"
 
@@ -1983,6 +1984,69 @@ bool WriteModelFile(const ModelSpec& spec, const std::string& path, std::string*
     if (!WriteFileAtomically((dir / name).string(), content, error)) return false;
   }
   return WriteFileAtomically(path, text, error);
+}
+
+// ---- The editor's parsers (core/io/spec_field_parse.h): the Reader above on one value ----
+
+namespace {
+
+bool FirstErrorOf(const Diagnostics& d, std::string* error, std::string* hint) {
+  for (const Diagnostic& x : d.items())
+    if (x.severity == Severity::kError) {
+      *error = x.message;
+      *hint = x.hint;
+      return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+bool ParseVectorText(const std::string& text, const Dimension& dimension, int size,
+                     Eigen::VectorXd* value, std::string* error, std::string* hint) {
+  hint->clear();
+  YAML::Node node;
+  try {
+    node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    *error = "YAML syntax error: " + e.msg;
+    return false;
+  }
+  Diagnostics d;
+  Reader r("", &d);
+  const Item item{node, SourceLoc{}, ""};
+  Eigen::VectorXd v;
+  if (size >= 0) r.VectorOfSize(item, dimension, size, &v);
+  else r.Vector(item, dimension, &v);
+  if (!FirstErrorOf(d, error, hint)) return false;
+  *value = v;
+  return true;
+}
+
+std::string FormatVectorText(const Eigen::VectorXd& value) {
+  YAML::Emitter out;
+  EmitVector(out, value);
+  return out.c_str();
+}
+
+bool ReadSideFileMatrix(const std::string& path, const std::string& model_path, Eigen::Index rows,
+                        Eigen::Index cols, const std::string& why, Eigen::MatrixXd* value,
+                        std::string* error, std::string* hint) {
+  hint->clear();
+  Diagnostics d;
+  Reader r(model_path, &d);
+  YAML::Node node(YAML::NodeType::Map);
+  node["file"] = path;
+  const Item item{node, SourceLoc{model_path, 0, 0}, ""};
+  Eigen::MatrixXd m;
+  std::string origin;
+  if (r.SideFile(item, &m, &origin)) {
+    origin = " (from side file" + origin + ")";
+    r.CheckShape(item, m, rows < 0 ? m.rows() : rows, cols < 0 ? m.cols() : cols, origin, why);
+  }
+  if (!FirstErrorOf(d, error, hint)) return false;
+  *value = m;
+  return true;
 }
 
 }  // namespace flexdyn::io

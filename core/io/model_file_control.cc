@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/io/matrix_file.h"
+#include "core/io/spec_field_parse.h"
 #include "core/io/units.h"
 #include "core/io/yaml_section.h"
 
@@ -81,7 +82,7 @@ class ControllerReader : public SectionReader {
 
   void ReadControllers(const Item& item, std::vector<ControllerSpec>* out);
 
- private:
+ // Public inside this file: the editor's parsers (core/io/spec_field_parse.h) use them too.
   // A list of numbers (any unit); a scalar counts as a list of one when allow_scalar.
   bool NumberList(const Item& item, bool allow_scalar, std::vector<double>* values,
                   bool allow_inf = false) {
@@ -141,9 +142,10 @@ class ControllerReader : public SectionReader {
 
   void ReadController(const Item& item, ControllerSpec* controller);
   void ReadBlock(const Item& item, BlockSpec* block);
+  void ReadTypedKeys(const Fields& f, BlockSpec* block);
   void ReadInputs(const Item& item, bool plugin, BlockSpec* block);
   void ReadRoles(const Item& item, control::ControllerRolesSpec* roles);
-
+  void ReadOutputs(const Item& item, const std::string& field, ControllerSpec* controller);
 };
 
 void ControllerReader::ReadControllers(const Item& item, std::vector<ControllerSpec>* out) {
@@ -204,22 +206,25 @@ void ControllerReader::ReadController(const Item& raw, ControllerSpec* c) {
       }
     }
   }
-  if (const Item* outputs = Find(f, "outputs")) {
-    Fields of;
-    std::vector<std::string> order;
-    if (MapEntries(*outputs, {}, "the outputs map (command: source)", &of, &order)) {
-      for (const std::string& command : order) {
-        const Item& value = of[command];
-        control::CommandOutputSpec out;
-        out.command = command;
-        out.loc = value.loc;
-        for (auto it = outputs->node.begin(); it != outputs->node.end(); ++it)
-          if (it->first.IsScalar() && it->first.Scalar() == command) out.loc = Loc(it->first);
-        if (Ref(value, &out.source)) c->outputs.push_back(out);
-      }
+  if (const Item* outputs = Find(f, "outputs")) ReadOutputs(*outputs, item.field, c);
+  if (const Item* roles = Find(f, "roles")) ReadRoles(*roles, &c->roles);
+}
+
+void ControllerReader::ReadOutputs(const Item& item, const std::string&, ControllerSpec* c) {
+  const Item* outputs = &item;
+  Fields of;
+  std::vector<std::string> order;
+  if (MapEntries(*outputs, {}, "the outputs map (command: source)", &of, &order)) {
+    for (const std::string& command : order) {
+      const Item& value = of[command];
+      control::CommandOutputSpec out;
+      out.command = command;
+      out.loc = value.loc;
+      for (auto it = outputs->node.begin(); it != outputs->node.end(); ++it)
+        if (it->first.IsScalar() && it->first.Scalar() == command) out.loc = Loc(it->first);
+      if (Ref(value, &out.source)) c->outputs.push_back(out);
     }
   }
-  if (const Item* roles = Find(f, "roles")) ReadRoles(*roles, &c->roles);
 }
 
 void ControllerReader::ReadRoles(const Item& item, control::ControllerRolesSpec* roles) {
@@ -327,7 +332,11 @@ void ControllerReader::ReadBlock(const Item& raw, BlockSpec* b) {
     for (const std::string& key : required->second)
       if (Find(f, key) == nullptr) Error(item, "block type " + kind + " needs '" + key + "'");
   if (const Item* in = Find(f, "input")) ReadInputs(*in, b->type == BlockType::kPlugin, b);
+  ReadTypedKeys(f, b);
+}
 
+// The keys of b->type present in `f` (all but name, type and input).
+void ControllerReader::ReadTypedKeys(const Fields& f, BlockSpec* b) {
   auto any = [&](const char* key, double* v, bool allow_inf = false) {
     if (const Item* i = Find(f, key)) AnyQuantity(*i, v, allow_inf);
   };
@@ -649,6 +658,142 @@ std::string FormatControllersText(const std::vector<control::ControllerSpec>& co
   EmitControllerSection(controllers, &out);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
+}
+
+// ---------------------------------------------------------------------------------------------
+// The editor's parsers (core/io/spec_field_parse.h): the reader above on one key.
+
+namespace {
+
+bool LoadFieldText(const std::string& text, YAML::Node* node, std::string* error, std::string* hint) {
+  try {
+    *node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    *error = "YAML syntax error: " + e.msg;
+    hint->clear();
+    return false;
+  }
+  return true;
+}
+
+// False with the first error of `d`.
+bool NoErrors(const Diagnostics& d, std::string* error, std::string* hint) {
+  for (const Diagnostic& x : d.items())
+    if (x.severity == Severity::kError) {
+      *error = x.message;
+      *hint = x.hint;
+      return false;
+    }
+  return true;
+}
+
+// node[a][b]... for the dotted path "a.b"; an undefined node if absent.
+YAML::Node NodeAt(YAML::Node node, const std::string& path) {
+  size_t start = 0;
+  while (node.IsDefined() && start <= path.size()) {
+    const size_t dot = path.find('.', start);
+    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    node = node[part];
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return node;
+}
+
+std::string FlowText(const YAML::Node& node) {
+  if (!node.IsDefined()) return "";
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+}  // namespace
+
+bool ParseBlockKeyText(const std::string& key, const std::string& text, control::BlockSpec* block,
+                       std::string* error, std::string* hint) {
+  hint->clear();
+  if (key != "input") {
+    const std::vector<std::string>& keys = TypeKeys().at(block->type);
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+      const std::string kind = control::BlockTypeName(block->type);
+      *error = "key '" + key + "' is not used by block type " + kind;
+      *hint = "keys of " + kind + ": " + ListWords(keys);
+      return false;
+    }
+  }
+  YAML::Node node;
+  if (!LoadFieldText(text, &node, error, hint)) return false;
+  Diagnostics d;
+  ControllerReader reader("", &d);
+  const Item item{node, SourceLoc{}, key};
+  BlockSpec scratch = *block;
+  if (key == "input") {
+    scratch.inputs.clear();
+    reader.ReadInputs(item, scratch.type == BlockType::kPlugin, &scratch);
+  } else {
+    if (key == "signs") scratch.signs.clear();  // the reader appends to these
+    if (key == "parameters") scratch.parameters.clear();
+    reader.ReadTypedKeys({{key, item}}, &scratch);
+  }
+  if (!NoErrors(d, error, hint)) return false;
+  // Only the key's members change: the reader's "falling defaults to rising" is for whole blocks.
+  if (key == "rising") scratch.falling_rate = block->falling_rate;
+  scratch.field_locs = block->field_locs;
+  *block = std::move(scratch);
+  return true;
+}
+
+std::string FormatBlockKeyText(const control::BlockSpec& block, const std::string& key) {
+  YAML::Emitter out;
+  EmitBlock(out, block);
+  return FlowText(NodeAt(YAML::Load(out.c_str()), key));
+}
+
+bool ParseControllerKeyText(const std::string& key, const std::string& text,
+                            control::ControllerSpec* controller, std::string* error,
+                            std::string* hint) {
+  hint->clear();
+  YAML::Node node;
+  if (!LoadFieldText(text, &node, error, hint)) return false;
+  Diagnostics d;
+  ControllerReader reader("", &d);
+  ControllerSpec scratch = *controller;
+  const std::string roles = "roles.";
+  if (key == "outputs") {
+    scratch.outputs.clear();
+    reader.ReadOutputs(Item{node, SourceLoc{}, key}, "", &scratch);
+  } else if (key.compare(0, roles.size(), roles) == 0) {
+    const std::string list = key.substr(roles.size());
+    YAML::Node map(YAML::NodeType::Map);
+    map[list] = node;
+    control::ControllerRolesSpec read;
+    reader.ReadRoles(Item{map, SourceLoc{}, "roles"}, &read);
+    std::vector<std::string>* target = list == "sensor_signals"    ? &read.sensor_signals
+                                       : list == "control_outputs" ? &read.control_outputs
+                                       : list == "plant_inputs"    ? &read.plant_inputs
+                                                                   : &read.sensor_noise;
+    std::vector<std::string>* dest = list == "sensor_signals"    ? &scratch.roles.sensor_signals
+                                     : list == "control_outputs" ? &scratch.roles.control_outputs
+                                     : list == "plant_inputs"    ? &scratch.roles.plant_inputs
+                                                                 : &scratch.roles.sensor_noise;
+    *dest = *target;
+    scratch.roles.declared = true;
+  } else {
+    *error = "unknown controller key '" + key + "'";
+    return false;
+  }
+  if (!NoErrors(d, error, hint)) return false;
+  *controller = std::move(scratch);
+  return true;
+}
+
+std::string FormatControllerKeyText(const control::ControllerSpec& controller, const std::string& key) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  EmitControllerSection({controller}, &out);
+  out << YAML::EndMap;
+  return FlowText(NodeAt(YAML::Load(out.c_str())["controllers"][0], key));
 }
 
 }  // namespace flexdyn::io

@@ -11,6 +11,7 @@
 
 #include "core/io/matrix_file.h"
 #include "core/io/units.h"
+#include "core/io/spec_field_parse.h"
 #include "core/io/yaml_section.h"
 #include "core/kinematics/rotation.h"
 
@@ -669,6 +670,22 @@ void EnvironmentReader::ReadSurfaces(const Item& item) {
 // ---------------------------------------------------------------------------------------------
 // thermal: thermal deformation of flexible bodies
 
+namespace {
+
+// A thermal model's xi_sun: a list of modal amplitudes (also the editor's parser).
+void ReadXiSun(SectionReader* r, const Item& v, Eigen::VectorXd* xi_sun) {
+  if (v.IsNull() || !v.node.IsSequence()) {
+    r->Error(v, "expected a list of modal amplitudes, got " + DescribeNode(v.node));
+    return;
+  }
+  xi_sun->resize(static_cast<Eigen::Index>(v.node.size()));
+  for (size_t k = 0; k < v.node.size(); ++k)
+    r->Quantity(r->Child(v.node[k], v.field + "[" + std::to_string(k) + "]"), kDimensionless,
+                &(*xi_sun)(static_cast<Eigen::Index>(k)));
+}
+
+}  // namespace
+
 void EnvironmentReader::ReadThermal(const Item& item) {
   if (item.IsNull()) return;
   if (!item.node.IsSequence()) {
@@ -710,14 +727,7 @@ void EnvironmentReader::ReadThermal(const Item& item) {
           if (Choice(*v, {"l", "m", "n"}, &axis)) thermal.normal_axis = axis == "l" ? 0 : axis == "m" ? 1 : 2;
         }
         if (const Item* v = Find(f, "xi_sun")) {
-          if (v->IsNull() || !v->node.IsSequence()) {
-            Error(*v, "expected a list of modal amplitudes, got " + DescribeNode(v->node));
-          } else {
-            thermal.xi_sun.resize(static_cast<Eigen::Index>(v->node.size()));
-            for (size_t k = 0; k < v->node.size(); ++k)
-              Quantity(Child(v->node[k], v->field + "[" + std::to_string(k) + "]"), kDimensionless,
-                       &thermal.xi_sun(static_cast<Eigen::Index>(k)));
-          }
+          ReadXiSun(this, *v, &thermal.xi_sun);
         } else {
           Error(t, "thermal model has no xi_sun", "add 'xi_sun: [xi1, xi2, ...]'");
         }
@@ -944,6 +954,30 @@ void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
     }
     out << YAML::EndMap;
   }
+}
+
+bool ParseThermalXiSunText(const std::string& text, Eigen::VectorXd* value, std::string* error,
+                           std::string* hint) {
+  hint->clear();
+  YAML::Node node;
+  try {
+    node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    *error = "YAML syntax error: " + e.msg;
+    return false;
+  }
+  Diagnostics d;
+  SectionReader r("", &d);
+  Eigen::VectorXd v;
+  ReadXiSun(&r, Item{node, SourceLoc{}, "xi_sun"}, &v);
+  for (const Diagnostic& x : d.items())
+    if (x.severity == Severity::kError) {
+      *error = x.message;
+      *hint = x.hint;
+      return false;
+    }
+  *value = v;
+  return true;
 }
 
 }  // namespace flexdyn::io

@@ -455,10 +455,4 @@ std::vector<FieldDescriptor> MakeLoadFields() {
   return fields;
 }
 
-std::vector<FieldDescriptor> MakeControllerFields() {
-  using S = ModelSpec;
-  return {Text("name", "Name", [](S& s, int i) -> std::string& { return s.controllers[i].name; },
-               "controller name")};
-}
-
 }  // namespace flexdyn::io

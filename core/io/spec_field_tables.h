@@ -23,7 +23,10 @@ std::vector<FieldDescriptor> MakeSurfaceFields();
 void AppendSensorPointFields(std::vector<FieldDescriptor>* fields);
 void AppendEnvironmentForceFields(std::vector<FieldDescriptor>* fields);
 std::vector<FieldDescriptor> MakeLoadFields();
-/// Controllers are edited by name only so far (their blocks in the model file).
+/// core/io/spec_field_tables_control.cc: controllers (name, outputs, roles), their blocks
+/// (kControllerBlock) and the thermal models.
 std::vector<FieldDescriptor> MakeControllerFields();
+std::vector<FieldDescriptor> MakeControllerBlockFields();
+std::vector<FieldDescriptor> MakeThermalFields();
 
 }  // namespace flexdyn::io

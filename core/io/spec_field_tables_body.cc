@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/io/spec_field_builders.h"
+#include "core/io/spec_field_parse.h"
 #include "core/io/spec_field_tables.h"
 
 namespace flexdyn::io {
@@ -32,6 +33,70 @@ FieldDescriptor For(FieldDescriptor f, std::vector<GeometrySpec::Type> types) {
     for (GeometrySpec::Type t : types)
       if (Shape(s, i).type == t) return true;
     return false;
+  };
+  return f;
+}
+
+bool HasIntegrals(const S& s, int i) {
+  return IsFlexible(s, i) && s.bodies[i].flexible->source == FlexibleSpec::Source::kModalIntegrals;
+}
+
+bool HasFe(const S& s, int i) {
+  return IsFlexible(s, i) && s.bodies[i].flexible->source == FlexibleSpec::Source::kFiniteElement;
+}
+
+// N 3x3 blocks stacked into (3 N x 3), as a side file holds them; and back (same count).
+Eigen::MatrixXd Stack(const std::vector<Eigen::Matrix3d>& list) {
+  Eigen::MatrixXd m(3 * static_cast<Eigen::Index>(list.size()), 3);
+  for (size_t k = 0; k < list.size(); ++k) m.block<3, 3>(3 * static_cast<Eigen::Index>(k), 0) = list[k];
+  return m;
+}
+
+void Unstack(const Eigen::MatrixXd& m, std::vector<Eigen::Matrix3d>* list) {
+  if (m.cols() != 3 || m.rows() != 3 * static_cast<Eigen::Index>(list->size())) return;
+  for (size_t k = 0; k < list->size(); ++k) (*list)[k] = m.block<3, 3>(3 * static_cast<Eigen::Index>(k), 0);
+}
+
+/// A matrix of the flexible data, edited whole in a table; set() keeps the shape (a matrix of
+/// another shape is ignored: the mode and node counts are fixed by the other matrices).
+FieldDescriptor FlexMatrix(std::string key, std::string label, std::string help,
+                           std::function<Eigen::MatrixXd(const FlexibleSpec&)> get,
+                           std::function<void(FlexibleSpec*, const Eigen::MatrixXd&)> set,
+                           bool (*applies)(const S&, int)) {
+  FieldDescriptor f;
+  f.key = std::move(key);
+  f.label = std::move(label);
+  f.kind = FieldKind::kMatrix;
+  f.help = std::move(help);
+  f.get = [get](const S& s, int i) { return FieldValue(MatrixValue{get(*s.bodies[i].flexible)}); };
+  f.set = [get, set](S* s, int i, const FieldValue& v) {
+    FlexibleSpec& flex = *s->bodies[i].flexible;
+    const Eigen::MatrixXd& m = std::get<MatrixValue>(v).value;
+    const Eigen::MatrixXd old = get(flex);
+    if (m.rows() == old.rows() && m.cols() == old.cols()) set(&flex, m);
+  };
+  f.applies = applies;
+  return f;
+}
+
+/// An FE matrix that can also be loaded from a side file, checked by the reader's code against
+/// the body's node and mode counts.
+FieldDescriptor FeMatrix(std::string key, std::string label, std::string help,
+                         Eigen::MatrixXd FiniteElementSpec::*member,
+                         std::function<std::pair<Eigen::Index, Eigen::Index>(const FlexibleSpec&)> shape,
+                         std::function<std::string(const FlexibleSpec&)> why) {
+  FieldDescriptor f = FlexMatrix(
+      std::move(key), std::move(label), std::move(help),
+      [member](const FlexibleSpec& x) { return x.fe.*member; },
+      [member](FlexibleSpec* x, const Eigen::MatrixXd& m) { x->fe.*member = m; }, HasFe);
+  f.load_file = [shape, why](const S& s, int i, const std::string& path, FieldValue* value,
+                             std::string* error, std::string* hint) {
+    const FlexibleSpec& flex = *s.bodies.at(i).flexible;
+    const auto [rows, cols] = shape(flex);
+    Eigen::MatrixXd m;
+    if (!ReadSideFileMatrix(path, s.source_file, rows, cols, why(flex), &m, error, hint)) return false;
+    *value = MatrixValue{m};
+    return true;
   };
   return f;
 }
@@ -80,6 +145,93 @@ void AppendFlexibleBodyFields(std::vector<FieldDescriptor>* fields) {
            !s.bodies[i].flexible->fe.beam_elements.empty();
   };
   fields->push_back(Group(stiffening, "flexible"));
+
+  // Initial modal state (flexible.initial: {xi, xi_dot}): N numbers, the reader's size check.
+  for (const bool rate : {false, true}) {
+    FieldDescriptor f = Text(rate ? "flexible.initial.xi_dot" : "flexible.initial.xi",
+                             rate ? "xi_dot(0)" : "xi(0)", nullptr,
+                             rate ? "initial modal rates [xi_dot1, ...], N values"
+                                  : "initial modal coordinates [xi1, ...], N values");
+    f.get = [rate](const S& s, int i) {
+      const FlexibleSpec& x = *s.bodies[i].flexible;
+      return FieldValue(FormatVectorText(rate ? x.xi_dot0 : x.xi0));
+    };
+    f.set = [rate](S* s, int i, const FieldValue& v) {
+      FlexibleSpec& x = *s->bodies[i].flexible;
+      Eigen::VectorXd parsed;
+      std::string error, hint;
+      if (ParseVectorText(std::get<std::string>(v), kDimensionless, x.num_modes, &parsed, &error, &hint))
+        (rate ? x.xi_dot0 : x.xi0) = parsed;
+    };
+    f.parse = [](const S* s, int i, const std::string& text, FieldValue* value, std::string* error,
+                 std::string* hint) {
+      const bool known = s != nullptr && i >= 0 && i < static_cast<int>(s->bodies.size()) &&
+                         s->bodies[i].flexible.has_value();
+      Eigen::VectorXd parsed;
+      if (!ParseVectorText(text, kDimensionless, known ? s->bodies[i].flexible->num_modes : -1, &parsed,
+                           error, hint))
+        return false;
+      *value = FormatVectorText(parsed);
+      return true;
+    };
+    f.applies = IsFlexible;
+    fields->push_back(Group(f, "initial modal state"));
+  }
+
+  // The modal data as matrices (a summary in the form, edited whole in a table).
+  const std::string integrals = "modal integrals (CR-144020 eqs. II-30 to II-37)";
+  fields->push_back(Group(FlexMatrix("flexible.modal_integrals.a", "a (3 x N)", "a_k = integral phi_k dm (II-33)",
+                                     [](const FlexibleSpec& x) { return x.integrals.a; },
+                                     [](FlexibleSpec* x, const Eigen::MatrixXd& m) { x->integrals.a = m; },
+                                     HasIntegrals), integrals));
+  fields->push_back(Group(FlexMatrix("flexible.modal_integrals.e", "e (N x N)", "e_jk = integral phi_j . phi_k dm (II-34)",
+                                     [](const FlexibleSpec& x) { return x.integrals.e; },
+                                     [](FlexibleSpec* x, const Eigen::MatrixXd& m) { x->integrals.e = m; },
+                                     HasIntegrals), integrals));
+  fields->push_back(Group(FlexMatrix("flexible.modal_integrals.d0", "d0 (3 x N)", "d_k = integral rho0 x phi_k dm (II-36)",
+                                     [](const FlexibleSpec& x) { return x.integrals.d0; },
+                                     [](FlexibleSpec* x, const Eigen::MatrixXd& m) { x->integrals.d0 = m; },
+                                     HasIntegrals), integrals));
+  fields->push_back(Group(FlexMatrix("flexible.modal_integrals.b", "b (3N x 3)", "b_j = integral rho0 phi_j^T dm (II-32): N 3x3 blocks stacked",
+                                     [](const FlexibleSpec& x) { return Stack(x.integrals.b); },
+                                     [](FlexibleSpec* x, const Eigen::MatrixXd& m) { Unstack(m, &x->integrals.b); },
+                                     HasIntegrals), integrals));
+  fields->push_back(Group(FlexMatrix("flexible.modal_integrals.c", "c (3N^2 x 3)", "c_jk = integral phi_j phi_k^T dm (II-32): N*N 3x3 blocks stacked, [j*N+k]",
+                                     [](const FlexibleSpec& x) { return Stack(x.integrals.c); },
+                                     [](FlexibleSpec* x, const Eigen::MatrixXd& m) { Unstack(m, &x->integrals.c); },
+                                     HasIntegrals), integrals));
+  fields->push_back(Group(FlexMatrix("flexible.stiffness", "Stiffness [k] (N x N)", "modal stiffness; omega_k^2 on the diagonal for normal modes",
+                                     [](const FlexibleSpec& x) { return x.stiffness; },
+                                     [](FlexibleSpec* x, const Eigen::MatrixXd& m) { x->stiffness = m; },
+                                     IsFlexible), "modal matrices"));
+  fields->push_back(Group(FlexMatrix("flexible.damping.matrix", "Damping [C] (N x N)", "modal damping matrix",
+                                     [](const FlexibleSpec& x) { return x.damping; },
+                                     [](FlexibleSpec* x, const Eigen::MatrixXd& m) { x->damping = m; },
+                                     IsFlexible), "modal matrices"));
+
+  // FE data (finite_element: nodes, mass_matrix, mode_shapes), also from side files.
+  const std::string fe = "finite-element data (side files: plain SI numbers, DOFs node by node)";
+  auto n = [](const FlexibleSpec& x) { return x.fe.node_positions_B.rows(); };
+  fields->push_back(Group(FeMatrix("flexible.finite_element.nodes", "Nodes (n x 3)", "node positions in B, m",
+                                   &FiniteElementSpec::node_positions_B,
+                                   [n](const FlexibleSpec& x) { return std::make_pair(n(x), Eigen::Index(3)); },
+                                   [](const FlexibleSpec&) { return std::string("one row x, y, z per node"); }), fe));
+  auto dofs = [n](const FlexibleSpec& x) {
+    return "6 DOFs per node, " + std::to_string(n(x)) + " nodes";
+  };
+  fields->push_back(Group(FeMatrix("flexible.finite_element.mass_matrix", "Mass matrix (6n x 6n)",
+                                   "FE mass matrix, lumped or consistent, symmetric",
+                                   &FiniteElementSpec::mass_matrix,
+                                   [n](const FlexibleSpec& x) { return std::make_pair(6 * n(x), 6 * n(x)); }, dofs), fe));
+  fields->push_back(Group(FeMatrix("flexible.finite_element.mode_shapes", "Mode shapes (6n x N)",
+                                   "mode shapes, one column per mode (the mode count is kept)",
+                                   &FiniteElementSpec::mode_shapes,
+                                   [n](const FlexibleSpec& x) {
+                                     return std::make_pair(6 * n(x), Eigen::Index(x.num_modes));
+                                   },
+                                   [dofs](const FlexibleSpec& x) {
+                                     return "rows = " + dofs(x) + ", one column per mode";
+                                   }), fe));
 }
 
 std::vector<FieldDescriptor> MakeGeometryFields() {

@@ -24,6 +24,22 @@ int GeometryIndex(const ModelSpec& spec, int body, int shape) {
   return k + shape;
 }
 
+std::pair<int, int> ControllerBlockOf(const ModelSpec& spec, int flat_index) {
+  int k = flat_index;
+  for (size_t c = 0; c < spec.controllers.size() && k >= 0; ++c) {
+    const int n = static_cast<int>(spec.controllers[c].blocks.size());
+    if (k < n) return {static_cast<int>(c), k};
+    k -= n;
+  }
+  return {-1, -1};
+}
+
+int ControllerBlockIndex(const ModelSpec& spec, int controller, int block) {
+  int k = 0;
+  for (int c = 0; c < controller; ++c) k += static_cast<int>(spec.controllers[c].blocks.size());
+  return k + block;
+}
+
 std::string SectionKey(SpecSection section) {
   switch (section) {
     case SpecSection::kModel: return "model";
@@ -37,6 +53,8 @@ std::string SectionKey(SpecSection section) {
     case SpecSection::kController: return "controllers";
     case SpecSection::kGeometry: return "geometry";
     case SpecSection::kSurface: return "surfaces";
+    case SpecSection::kControllerBlock: return "blocks";
+    case SpecSection::kThermal: return "thermal";
   }
   return "";
 }
@@ -50,6 +68,12 @@ int SectionSize(const ModelSpec& spec, SpecSection section) {
     case SpecSection::kLoad: return static_cast<int>(spec.loads.size());
     case SpecSection::kController: return static_cast<int>(spec.controllers.size());
     case SpecSection::kSurface: return static_cast<int>(spec.surfaces.size());
+    case SpecSection::kThermal: return static_cast<int>(spec.thermal.size());
+    case SpecSection::kControllerBlock: {
+      int n = 0;
+      for (const control::ControllerSpec& c : spec.controllers) n += static_cast<int>(c.blocks.size());
+      return n;
+    }
     case SpecSection::kGeometry: {
       int n = 0;
       for (const BodySpec& b : spec.bodies) n += static_cast<int>(b.geometry.size());
@@ -70,6 +94,11 @@ std::string ItemName(const ModelSpec& spec, const SpecItem& item) {
     case SpecSection::kLoad: return spec.loads[i].name;
     case SpecSection::kController: return spec.controllers[i].name;
     case SpecSection::kSurface: return spec.surfaces[i].name;
+    case SpecSection::kThermal: return "";  // unnamed: ItemPath numbers it
+    case SpecSection::kControllerBlock: {
+      const auto [c, b] = ControllerBlockOf(spec, i);
+      return spec.controllers[c].blocks[b].name;
+    }
     default: return SectionKey(item.section);
   }
 }
@@ -81,6 +110,13 @@ std::string ItemPath(const ModelSpec& spec, const SpecItem& item) {
     if (body < 0) return "geometry";
     return ItemPath(spec, {SpecSection::kBody, body}) + ".geometry[" + std::to_string(shape) + "]";
   }
+  if (item.section == SpecSection::kControllerBlock) {
+    const auto [c, b] = ControllerBlockOf(spec, item.index);
+    if (c < 0) return "blocks";
+    const std::string name = spec.controllers[c].blocks[b].name;
+    return ItemPath(spec, {SpecSection::kController, c}) + ".blocks[" +
+           (name.empty() ? std::to_string(b) : name) + "]";
+  }
   const std::string name = ItemName(spec, item);
   return SectionKey(item.section) + "[" + (name.empty() ? std::to_string(item.index) : name) + "]";
 }
@@ -90,7 +126,7 @@ bool ResolveFieldPath(const ModelSpec& spec, const std::string& path, SpecItem* 
   static const SpecSection kSections[] = {
       SpecSection::kSimulation, SpecSection::kEnvironment, SpecSection::kBody,
       SpecSection::kHinge, SpecSection::kSensor, SpecSection::kWheel, SpecSection::kLoad,
-      SpecSection::kController, SpecSection::kSurface};
+      SpecSection::kController, SpecSection::kSurface, SpecSection::kThermal};
   for (SpecSection section : kSections) {
     const std::string head = SectionKey(section);
     if (path.compare(0, head.size(), head) != 0) continue;
@@ -125,6 +161,23 @@ bool ResolveFieldPath(const ModelSpec& spec, const std::string& path, SpecItem* 
         *key = key->size() > close + 1 ? key->substr(close + 2) : "";
       }
     }
+    // "controllers[acs].blocks[pid].kp" (or blocks[3]) names a block.
+    const std::string blocks = "blocks[";
+    if (section == SpecSection::kController && key->compare(0, blocks.size(), blocks) == 0) {
+      const size_t close = key->find(']');
+      const std::string name = close == std::string::npos ? "" : key->substr(blocks.size(), close - blocks.size());
+      const std::vector<control::BlockSpec>& list = spec.controllers[index].blocks;
+      int block = -1;
+      for (size_t b = 0; b < list.size() && block < 0; ++b)
+        if (list[b].name == name) block = static_cast<int>(b);
+      if (block < 0 && !name.empty() && name.find_first_not_of("0123456789") == std::string::npos &&
+          std::stoi(name) < static_cast<int>(list.size()))
+        block = std::stoi(name);
+      if (block >= 0) {
+        *item = {SpecSection::kControllerBlock, ControllerBlockIndex(spec, index, block)};
+        *key = key->size() > close + 1 ? key->substr(close + 2) : "";
+      }
+    }
     return true;
   }
   return false;
@@ -142,6 +195,8 @@ const std::vector<FieldDescriptor>& SectionFields(SpecSection section) {
   static const std::vector<FieldDescriptor> kController = MakeControllerFields();
   static const std::vector<FieldDescriptor> kGeometry = MakeGeometryFields();
   static const std::vector<FieldDescriptor> kSurface = MakeSurfaceFields();
+  static const std::vector<FieldDescriptor> kBlock = MakeControllerBlockFields();
+  static const std::vector<FieldDescriptor> kThermal = MakeThermalFields();
   switch (section) {
     case SpecSection::kModel: return kModel;
     case SpecSection::kSimulation: return kSimulation;
@@ -154,6 +209,8 @@ const std::vector<FieldDescriptor>& SectionFields(SpecSection section) {
     case SpecSection::kController: return kController;
     case SpecSection::kGeometry: return kGeometry;
     case SpecSection::kSurface: return kSurface;
+    case SpecSection::kControllerBlock: return kBlock;
+    case SpecSection::kThermal: return kThermal;
   }
   return kModel;
 }
@@ -208,7 +265,18 @@ bool CheckFieldRange(const FieldDescriptor& field, double v, std::string* error)
 
 bool ParseFieldText(const FieldDescriptor& field, const std::string& text, FieldValue* value,
                     std::string* error, std::string* hint) {
+  return ParseItemFieldText(field, nullptr, -1, text, value, error, hint);
+}
+
+bool ParseItemFieldText(const FieldDescriptor& field, const ModelSpec* spec, int index,
+                        const std::string& text, FieldValue* value, std::string* error,
+                        std::string* hint) {
   hint->clear();
+  if (field.parse) {
+    if (!field.parse(spec, index, text, value, error, hint)) return false;
+    if (const double* d = std::get_if<double>(value)) return CheckFieldRange(field, *d, error);
+    return true;
+  }
   switch (field.kind) {
     case FieldKind::kQuantity:
     case FieldKind::kNumber:
@@ -252,6 +320,9 @@ bool ParseFieldText(const FieldDescriptor& field, const std::string& text, Field
     case FieldKind::kTimeFunction:
       *error = "a function of time is edited by its type and parameters";
       return false;
+    case FieldKind::kMatrix:
+      *error = "a matrix is edited in its table or loaded from a side file";
+      return false;
   }
   return false;
 }
@@ -265,6 +336,8 @@ std::string FormatFieldValue(const FieldDescriptor& field, const FieldValue& val
   if (const std::string* s = std::get_if<std::string>(&value)) return *s;
   if (std::holds_alternative<LoadFunctionSpec>(value) || std::holds_alternative<TimeFunctionSpec>(value))
     return FormatFunctionText(value);
+  if (const MatrixValue* m = std::get_if<MatrixValue>(&value))
+    return "(" + std::to_string(m->value.rows()) + " x " + std::to_string(m->value.cols()) + ")";
   const Eigen::Vector3d& v = std::get<Eigen::Vector3d>(value);
   return WithUnit("[" + FormatNumber(v.x()) + ", " + FormatNumber(v.y()) + ", " +
                       FormatNumber(v.z()) + "]",

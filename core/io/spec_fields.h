@@ -31,6 +31,9 @@ enum class SpecSection {
   kController,   ///< controllers[i]
   kGeometry,     ///< one shape of bodies[b].geometry, numbered over all bodies in order
   kSurface,      ///< surfaces[i]
+  /// One block of controllers[c].blocks, numbered over all controllers in order (like kGeometry).
+  kControllerBlock,
+  kThermal,      ///< thermal[i] (no names: the path is "thermal[0]")
 };
 
 /// One item of a spec: a section and, for the lists, the 0-based index (-1 for singletons).
@@ -45,6 +48,11 @@ struct SpecItem {
 std::pair<int, int> GeometryShapeOf(const ModelSpec& spec, int flat_index);
 /// The kGeometry index of shape `shape` of body `body`.
 int GeometryIndex(const ModelSpec& spec, int body, int shape);
+
+/// A kControllerBlock item's controller and block index (-1, -1 if out of range).
+std::pair<int, int> ControllerBlockOf(const ModelSpec& spec, int flat_index);
+/// The kControllerBlock index of block `block` of controller `controller`.
+int ControllerBlockIndex(const ModelSpec& spec, int controller, int block);
 
 /// The model-file key of a list section ("bodies", "hinges", ...), or of a singleton.
 std::string SectionKey(SpecSection section);
@@ -74,12 +82,25 @@ enum class FieldKind {
   kLoadFunction,
   /// Prescribed motion of a hinge coordinate (TimeFunctionSpec); `dimension` rad or m.
   kTimeFunction,
+  /// A matrix (MatrixValue) shown as a summary and edited in a table (widgets/matrix_editor.h),
+  /// or loaded from a side file through the reader (FieldDescriptor::load_file).
+  kMatrix,
+};
+
+/// A matrix field's value. Equality compares shapes first (Eigen's == needs equal shapes).
+struct MatrixValue {
+  Eigen::MatrixXd value;
+  bool operator==(const MatrixValue& o) const {
+    return value.rows() == o.value.rows() && value.cols() == o.value.cols() &&
+           (value.array() == o.value.array()).all();
+  }
+  bool operator!=(const MatrixValue& o) const { return !(*this == o); }
 };
 
 /// A field's value; equality (the undo stack's no-op test) is exact, also for the functions
 /// (core/model/time_function_spec.h).
-using FieldValue =
-    std::variant<double, bool, std::string, Eigen::Vector3d, LoadFunctionSpec, TimeFunctionSpec>;
+using FieldValue = std::variant<double, bool, std::string, Eigen::Vector3d, LoadFunctionSpec,
+                                TimeFunctionSpec, MatrixValue>;
 
 struct FieldDescriptor {
   std::string key;    ///< path below the item as in the file: "mass", "q.position", "coordinates.x.rate"
@@ -99,6 +120,22 @@ struct FieldDescriptor {
   std::function<void(ModelSpec*, int index, const FieldValue&)> set;
   /// Whether the field applies to the item (e.g. spring fields of a free coordinate); null = always.
   std::function<bool(const ModelSpec&, int index)> applies;
+  /// Fields written in the file's own syntax (lists "[1, 2]", matrices "[[1, 0], [0, 1]]",
+  /// signal references, limits with inf): parses typed text with the reader's code
+  /// (core/io/spec_field_parse.h). *value is a double for kNumber/kQuantity fields, else the
+  /// canonical text as the writer writes it. `spec` is the item's spec for checks that depend
+  /// on the item (a vector of N modes), or null when unknown (those checks are then skipped).
+  /// Null hook: the kind's own parsing (ParseFieldText).
+  std::function<bool(const ModelSpec* spec, int index, const std::string& text, FieldValue* value,
+                     std::string* error, std::string* hint)>
+      parse;
+  /// kMatrix fields that can come from a side file: reads `path` (relative to the model file
+  /// `model_path`) as the reader reads {file: path} for this key, and checks the shape against
+  /// the item. On failure returns false with *error (and *hint) as the reader words it; the spec
+  /// is not touched. Null: no file picker.
+  std::function<bool(const ModelSpec&, int index, const std::string& path, FieldValue* value,
+                     std::string* error, std::string* hint)>
+      load_file;
 };
 
 /// The fields of a section, in form order.
@@ -114,6 +151,10 @@ std::vector<std::string> FieldChoices(const FieldDescriptor& field, const ModelS
 /// functions are edited part by part (functions: core/io/function_fields.h) and return false.
 bool ParseFieldText(const FieldDescriptor& field, const std::string& text, FieldValue* value,
                     std::string* error, std::string* hint);
+/// Same, for the field of item `index` of `spec` (sizes that depend on the item are checked).
+bool ParseItemFieldText(const FieldDescriptor& field, const ModelSpec* spec, int index,
+                        const std::string& text, FieldValue* value, std::string* error,
+                        std::string* hint);
 /// Checks the range of a number (also each component of a vector is not range-checked).
 bool CheckFieldRange(const FieldDescriptor& field, double value_si, std::string* error);
 /// Display text of a value in SI with its unit ("350 kg m^2", "[0, 0, 1] m", "true"); a

@@ -41,6 +41,10 @@ std::string* NameOf(ModelSpec* spec, const SpecItem& item) {
     case SpecSection::kLoad: return &spec->loads[i].name;
     case SpecSection::kController: return &spec->controllers[i].name;
     case SpecSection::kSurface: return &spec->surfaces[i].name;
+    case SpecSection::kControllerBlock: {
+      const auto [c, b] = io::ControllerBlockOf(*spec, i);
+      return &spec->controllers[c].blocks[b].name;
+    }
     default: return nullptr;
   }
 }
@@ -139,6 +143,19 @@ std::vector<SpecItem> DependentItems(const ModelSpec& spec, const SpecItem& item
 }
 
 std::vector<std::string> RemoveItem(ModelSpec* spec, const SpecItem& item) {
+  if (item.section == SpecSection::kControllerBlock) {
+    const auto [c, b] = io::ControllerBlockOf(*spec, item.index);
+    if (c < 0) return {};
+    const std::string path = io::ItemPath(*spec, item);
+    spec->controllers[c].blocks.erase(spec->controllers[c].blocks.begin() + b);
+    return {path};
+  }
+  if (item.section == SpecSection::kThermal) {
+    if (item.index < 0 || item.index >= static_cast<int>(spec->thermal.size())) return {};
+    const std::string path = io::ItemPath(*spec, item);
+    spec->thermal.erase(spec->thermal.begin() + item.index);
+    return {path};
+  }
   if (item.section == SpecSection::kGeometry) {
     const auto [body, shape] = io::GeometryShapeOf(*spec, item.index);
     if (body < 0) return {};
@@ -199,6 +216,31 @@ bool RenameItem(ModelSpec* spec, const SpecItem& item, const std::string& new_na
     *error = "invalid name " + Quote(new_name) +
              ": use letters, digits, '_' and '-', starting with a letter or '_'";
     return false;
+  }
+  // Block names are unique per controller; references name them "blk", "blk[k]" inside it and
+  // "control.<controller>.blk[...]" elsewhere.
+  if (item.section == SpecSection::kControllerBlock) {
+    const auto [c, b] = io::ControllerBlockOf(*spec, item.index);
+    control::ControllerSpec& controller = spec->controllers[c];
+    for (const control::BlockSpec& other : controller.blocks)
+      if (other.name == new_name) {
+        *error = "the name " + Quote(new_name) + " is already used in controllers[" + controller.name + "]";
+        return false;
+      }
+    const std::string old = *name;
+    *name = new_name;
+    auto rename = [&](std::string* ref, const std::string& prefix) {
+      const std::string head = prefix + old;
+      if (ref->compare(0, head.size(), head) == 0 && (ref->size() == head.size() || (*ref)[head.size()] == '['))
+        *ref = prefix + new_name + ref->substr(head.size());
+    };
+    for (control::ControllerSpec& other : spec->controllers) {
+      const std::string prefix = &other == &controller ? "" : "control." + controller.name + ".";
+      for (control::BlockSpec& block : other.blocks)
+        for (control::SignalRef& r : block.inputs) rename(&r.name, prefix);
+      for (control::CommandOutputSpec& out : other.outputs) rename(&out.source.name, prefix);
+    }
+    return true;
   }
   if (NameTaken(*spec, item.section, new_name)) {
     *error = "the name " + Quote(new_name) + " is already used in " + io::SectionKey(item.section);

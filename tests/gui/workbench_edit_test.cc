@@ -3,17 +3,23 @@
 // spin-box arrow as one undo step, delete with undo, and a diagnostic click selecting the
 // offending field. References: the model file's values (samples/dual_spin_damper.yaml), the
 // io::ParseQuantity message for the same text, and the undo stack's counts.
+#include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
+#include <QTableWidget>
 #include <QMenu>
 #include <QMessageBox>
 #include <QStyleOptionSpinBox>
 #include <QUndoStack>
 
 #include "app/workbench/main_window.h"
+#include "app/workbench/file_controller.h"
 #include "core/io/model_file.h"
+#include "core/io/spec_fields.h"
 #include "core/io/units.h"
 #include "tests/gui/workbench_test_util.h"
 #include "widgets/diagnostics_view.h"
+#include "widgets/matrix_editor.h"
 #include "widgets/model_tree.h"
 #include "widgets/property_form.h"
 #include "widgets/quantity_spin_box.h"
@@ -166,6 +172,130 @@ class WorkbenchEditTest : public QObject {
     w->document()->undoStack()->undo();
     w->document()->undoStack()->undo();
     QVERIFY(w->document()->spec().bodies[1].geometry.empty());
+  }
+
+  // Issue 10 section 3: a controller block's form. The PID block of the slew sample is listed
+  // under its controller; kp typed with the keyboard is one undo step, survives save and reopen.
+  void pidBlockKpTypedUndoneSavedAndReopened() {
+    auto w = OpenSample("three_axis_slew.yaml");
+    QVERIFY(w);
+    ClickTreeItem(w.get(), "pid");
+    QCOMPARE(w->selectedItem().section, SpecSection::kControllerBlock);
+    const auto [c, b] = flexdyn::io::ControllerBlockOf(w->document()->spec(), w->selectedItem().index);
+    QCOMPARE(w->document()->spec().controllers[c].blocks[b].name, std::string("pid"));
+    QuantitySpinBox* kp = Box(w.get(), "kp");
+    QVERIFY(kp);
+    QCOMPARE(kp->value(), 3.5);
+    QVERIFY(!w->propertyForm()->editorFor("gain"));  // only the PID's keys
+    QVERIFY(w->propertyForm()->editorFor("limits"));
+    auto pid = [&] { return w->document()->spec().controllers[c].blocks[b].pid; };
+    t::LineEditOf(kp)->selectAll();
+    QTest::keyClicks(t::LineEditOf(kp), "4.25");
+    QTest::keyClick(t::LineEditOf(kp), Qt::Key_Return);
+    QCOMPARE(pid().kp, 4.25);
+    QCOMPARE(w->document()->undoStack()->count(), 1);
+    w->document()->undoStack()->undo();
+    QCOMPARE(pid().kp, 3.5);
+    QCOMPARE(kp->value(), 3.5);
+    w->document()->undoStack()->redo();
+    QCOMPARE(pid().kp, 4.25);
+    // Limits as text in the file's syntax: bad text is refused with the reader's message.
+    auto* limits = qobject_cast<QLineEdit*>(w->propertyForm()->editorFor("limits"));
+    QVERIFY(limits);
+    QSignalSpy errors(w->propertyForm(), &flexdyn::widgets::PropertyForm::inputError);
+    limits->selectAll();
+    limits->setFocus();
+    QTest::keyClicks(limits, "[1]");
+    QTest::keyClick(limits, Qt::Key_Return);
+    QVERIFY(!errors.isEmpty());
+    QVERIFY2(errors.last().first().toString().startsWith("expected [lower, upper], got 1 values"),
+             qPrintable(errors.last().first().toString()));
+    QCOMPARE(w->document()->undoStack()->count(), 1);
+    limits->selectAll();
+    QTest::keyClicks(limits, "[-0.2, inf]");
+    QTest::keyClick(limits, Qt::Key_Return);
+    QCOMPARE(pid().output_max, flexdyn::control::kInfinity);
+    QCOMPARE(pid().output_min, -0.2);
+    QCOMPARE(w->document()->undoStack()->count(), 2);
+    QApplication::processEvents();
+    QVERIFY(w->propertyForm()->grab().save(t::ScratchDir("screenshots-blocks") + "/pid_block_form.png"));
+    // Save, reopen: the values are in the file.
+    const QString path = t::ScratchDir("block-edit") + "/slew_edited.yaml";
+    QVERIFY(w->files()->saveTo(path));
+    flexdyn::Diagnostics d;
+    const flexdyn::ModelSpec back = flexdyn::io::ReadModelFile(path.toStdString(), &d);
+    QVERIFY2(!d.has_errors(), d.FormatAll().c_str());
+    QCOMPARE(back.controllers[c].blocks[b].pid.kp, 4.25);
+    QCOMPARE(back.controllers[c].blocks[b].pid.output_min, -0.2);
+    auto reopened = std::make_unique<MainWindow>(QString(), 0);
+    QVERIFY(reopened->document()->load(path, &d));
+    QCOMPARE(reopened->document()->spec().controllers[c].blocks[b].pid.kp, 4.25);
+  }
+
+  // The matrix editor of a modal matrix: one entry edited is one undo step.
+  void matrixEditorEditIsOneUndoStep() {
+    auto w = OpenSample("hub_appendage.yaml");
+    QVERIFY(w);
+    ClickTreeItem(w.get(), "boom");
+    QWidget* field = w->propertyForm()->editorFor("flexible.stiffness");
+    QVERIFY(field);
+    const double k00 = w->document()->spec().bodies[1].flexible->stiffness(0, 0);
+    QTest::mouseClick(field->findChild<QPushButton*>("editTable"), Qt::LeftButton);
+    auto* editor = w->propertyForm()->findChild<flexdyn::widgets::MatrixEditor*>();
+    QVERIFY(editor);
+    QVERIFY(editor->isVisible());
+    QCOMPARE(editor->table()->rowCount(), 6);
+    editor->table()->item(0, 0)->setText("100");
+    editor->table()->item(1, 1)->setText("3 kg");  // not a stiffness entry: refused
+    QVERIFY(!editor->isValid());
+    editor->table()->item(1, 1)->setText("200");
+    QVERIFY(editor->isValid());
+    editor->accept();
+    const Eigen::MatrixXd& k = w->document()->spec().bodies[1].flexible->stiffness;
+    QCOMPARE(k(0, 0), 100.0);
+    QCOMPARE(k(1, 1), 200.0);
+    QCOMPARE(w->document()->undoStack()->count(), 1);
+    w->document()->undoStack()->undo();
+    QCOMPARE(w->document()->spec().bodies[1].flexible->stiffness(0, 0), k00);
+  }
+
+  // A side file typed into the FE data's path box is read and checked by the reader; a bad one
+  // shows the reader's message and changes nothing.
+  void badSideFileShowsTheReadersMessageAndChangesNothing() {
+    auto w = OpenSample("hub_appendage.yaml");
+    QVERIFY(w);
+    ClickTreeItem(w.get(), "boom");
+    const std::string key = "flexible.finite_element.nodes";
+    QWidget* field = w->propertyForm()->editorFor(key);
+    QVERIFY(field);
+    auto* path = field->findChild<QLineEdit*>("path");
+    QVERIFY(path);
+    const std::string before = flexdyn::io::FormatModelText(w->document()->spec());
+    QSignalSpy errors(w->propertyForm(), &flexdyn::widgets::PropertyForm::inputError);
+    for (const QString& bad : {QString("data/appendage_boom/missing.txt"), QString("data/appendage_boom/mass.txt")}) {
+      const flexdyn::io::FieldDescriptor* f = flexdyn::io::FindField(SpecSection::kBody, key);
+      flexdyn::io::FieldValue v;
+      std::string reader_error, hint;
+      QVERIFY(!f->load_file(w->document()->spec(), 1, bad.toStdString(), &v, &reader_error, &hint));
+      path->setFocus();
+      path->selectAll();
+      QTest::keyClicks(path, bad);
+      QTest::keyClick(path, Qt::Key_Return);
+      QVERIFY(!errors.isEmpty());
+      QVERIFY2(errors.last().first().toString().startsWith(QString::fromStdString(reader_error)),
+               qPrintable(errors.last().first().toString()));
+      QVERIFY(field->findChild<QLabel*>("fileStatus")->text().startsWith(QString::fromStdString(reader_error)));
+      QCOMPARE(w->document()->undoStack()->count(), 0);
+      QCOMPARE(flexdyn::io::FormatModelText(w->document()->spec()), before);
+    }
+    // The sample's own file is fine and equal to what is there: nothing to apply.
+    path->selectAll();
+    QTest::keyClicks(path, "data/appendage_boom/nodes.txt");
+    QTest::keyClick(path, Qt::Key_Return);
+    QVERIFY(errors.last().first().toString().isEmpty());
+    QCOMPARE(w->document()->undoStack()->count(), 0);
+    QApplication::processEvents();
+    QVERIFY(w->propertyForm()->grab().save(t::ScratchDir("screenshots-fe") + "/fe_body_form.png"));
   }
 
   void diagnosticClickSelectsTheField() {

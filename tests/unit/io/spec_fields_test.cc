@@ -6,13 +6,17 @@
 // rejects, every key is documented in docs/model-format.md, and diagnostics paths resolve.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "core/io/function_fields.h"
 #include "core/io/model_file.h"
+#include "core/io/spec_field_parse.h"
 #include "core/io/spec_fields.h"
 #include "core/model/function_samples.h"
+#include "core/model/spec_edit.h"
 #include "core/model/load_function.h"
 #include "core/model/time_function.h"
 #include "test_paths.h"
@@ -100,7 +104,8 @@ TEST(SpecFields, EveryKeyIsDocumented) {
   for (SpecSection section : {SpecSection::kModel, SpecSection::kSimulation, SpecSection::kEnvironment,
                               SpecSection::kBody, SpecSection::kHinge, SpecSection::kSensor,
                               SpecSection::kWheel, SpecSection::kLoad, SpecSection::kSurface,
-                              SpecSection::kGeometry}) {
+                              SpecSection::kGeometry, SpecSection::kController,
+                              SpecSection::kControllerBlock, SpecSection::kThermal}) {
     for (const FieldDescriptor& f : SectionFields(section)) {
       const std::string head = f.key.substr(0, f.key.find_first_of(".["));
       // As `key` in a table, or as `key: ...` in an example cell.
@@ -344,6 +349,311 @@ TEST(SpecFields, DiagnosticPathsResolve) {
   EXPECT_EQ(item.section, SpecSection::kSimulation);
   EXPECT_EQ(key, "t_end");
   EXPECT_FALSE(ResolveFieldPath(spec, "bodies[nope].mass", &item, &key));
+}
+
+// ---- Controllers, their blocks, thermal models, flexible data (issue 10 section 3) ----
+
+// Types `text` into field `key` of `item` (parsed as the reader parses it), writes the model
+// text, reads it back: the value read back is the value typed (canonical text for text fields).
+void ExpectTypedValueReachesTheFile(const ModelSpec& base, SpecItem item, const std::string& key,
+                                    const std::string& text) {
+  SCOPED_TRACE(ItemPath(base, item) + "." + key + " = " + text);
+  const FieldDescriptor* f = FindField(item.section, key);
+  ASSERT_NE(f, nullptr);
+  ModelSpec spec = base;
+  ASSERT_TRUE(!f->applies || f->applies(spec, item.index));
+  FieldValue value;
+  std::string error, hint;
+  ASSERT_TRUE(ParseItemFieldText(*f, &spec, item.index, text, &value, &error, &hint)) << error;
+  ASSERT_FALSE(f->get(spec, item.index) == value) << "pick a value the sample does not have";
+  f->set(&spec, item.index, value);
+  EXPECT_TRUE(f->get(spec, item.index) == value) << FormatFieldValue(*f, f->get(spec, item.index));
+  const std::string written = FormatModelText(spec);
+  EXPECT_NE(written, FormatModelText(base));
+  Diagnostics d;
+  const ModelSpec back = ReadModelText(written, "mem.yaml", &d);
+  ASSERT_FALSE(d.has_errors()) << d.FormatAll();
+  EXPECT_TRUE(f->get(back, item.index) == value) << "read back " << FormatFieldValue(*f, f->get(back, item.index));
+  EXPECT_EQ(FormatModelText(back), written);
+}
+
+SpecItem BlockItem(const ModelSpec& spec, const std::string& controller, const std::string& block) {
+  for (size_t c = 0; c < spec.controllers.size(); ++c)
+    for (size_t b = 0; b < spec.controllers[c].blocks.size(); ++b)
+      if (spec.controllers[c].name == controller && spec.controllers[c].blocks[b].name == block)
+        return {SpecSection::kControllerBlock, ControllerBlockIndex(spec, int(c), int(b))};
+  ADD_FAILURE() << controller << "." << block << " not found";
+  return {SpecSection::kControllerBlock, 0};
+}
+
+// The slew sample plus a controller with one block of every type the sample lacks.
+ModelSpec WithEveryBlockType() {
+  ModelSpec spec = Sample("three_axis_slew.yaml");
+  control::ControllerSpec extra;
+  extra.name = "extra";
+  auto add = [&](const std::string& name, control::BlockType type) -> control::BlockSpec& {
+    control::BlockSpec b;
+    b.name = name;
+    b.type = type;
+    b.inputs.push_back({"time", "", {}});
+    extra.blocks.push_back(b);
+    return extra.blocks.back();
+  };
+  add("sat", control::BlockType::kSaturation).upper = 1.0;
+  add("dead", control::BlockType::kDeadband);
+  control::BlockSpec& tf = add("tf", control::BlockType::kTransferFunction);
+  tf.numerator = {1.0};
+  tf.denominator = {1.0, 1.0};
+  control::BlockSpec& dtf = add("dtf", control::BlockType::kDiscreteTransferFunction);
+  dtf.numerator = {1.0};
+  dtf.denominator = {1.0, -0.5};
+  dtf.sample_period = 0.1;
+  add("dpid", control::BlockType::kDiscretePid).sample_period = 0.1;
+  control::BlockSpec& ss = add("ss", control::BlockType::kStateSpace);
+  ss.A = Eigen::MatrixXd::Constant(1, 1, -1.0);
+  ss.B = ss.C = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  add("relay", control::BlockType::kOnOff).on_threshold = 0.1;
+  add("pwm", control::BlockType::kPwm).sample_period = 0.5;
+  control::BlockSpec& plugin = add("user", control::BlockType::kPlugin);
+  plugin.library = "plugins/user.so";
+  plugin.inputs = {{"time", "t", {}}};
+  spec.controllers.push_back(extra);
+  return spec;
+}
+
+TEST(SpecFieldsControl, BlockFieldsReachTheFile) {
+  const ModelSpec base = WithEveryBlockType();
+  const std::vector<std::array<std::string, 3>> edits = {
+      {"acs", "pid", "kp"}, {"acs", "pid", "ki"}, {"acs", "pid", "kd"},
+      {"acs", "pid", "derivative_time_constant"}, {"acs", "pid", "limits"},
+      {"acs", "pid", "anti_windup"}, {"acs", "pid", "tracking_gain"}, {"acs", "pid", "integral0"},
+      {"acs", "pid", "input"}, {"acs", "target", "value"}, {"acs", "ref", "rising"},
+      {"acs", "ref", "falling"}, {"acs", "ref", "time_constant"}, {"acs", "ref", "initial"},
+      {"acs", "attitude", "gain"}, {"acs", "attitude", "input"}, {"acs", "distribution", "gain"},
+      {"acs", "error", "signs"}, {"extra", "sat", "limits"}, {"extra", "dead", "band"},
+      {"extra", "tf", "numerator"}, {"extra", "tf", "denominator"}, {"extra", "dtf", "numerator"},
+      {"extra", "dtf", "sample_period"}, {"extra", "dtf", "offset"}, {"extra", "dpid", "kp"},
+      {"extra", "dpid", "sample_period"}, {"extra", "ss", "A"}, {"extra", "ss", "D"},
+      {"extra", "ss", "x0"}, {"extra", "relay", "on_threshold"}, {"extra", "relay", "off_threshold"},
+      {"extra", "relay", "level"}, {"extra", "pwm", "level"}, {"extra", "pwm", "min_on_time"},
+      {"extra", "user", "parameters"}, {"extra", "user", "input"}, {"extra", "user", "library"},
+      {"acs", "pid", "name"}};
+  const std::map<std::string, std::string> text = {
+      {"kp", "4.25"}, {"ki", "0.5"}, {"kd", "120"}, {"derivative_time_constant", "250 ms"},
+      {"limits", "[-0.5, inf]"}, {"anti_windup", "back_calculation"}, {"tracking_gain", "2"},
+      {"integral0", "0.1"}, {"value", "[0, 0.1, 0.2]"}, {"rising", "0.003"}, {"falling", "inf"},
+      {"time_constant", "2 s"}, {"initial", "0.01"}, {"signs", "-+"}, {"band", "[-0.01, 0.02]"},
+      {"numerator", "[2, 1]"}, {"denominator", "[1, 3, 2]"}, {"sample_period", "0.05"},
+      {"offset", "0.01"}, {"A", "[[-2]]"}, {"D", "[[0.5]]"}, {"x0", "[1]"}, {"on_threshold", "0.2"},
+      {"off_threshold", "0.1"}, {"level", "22"}, {"min_on_time", "20 ms"},
+      {"parameters", "{k: 1.5, g: -2}"}, {"library", "plugins/other.so"}, {"name", "pid2"}};
+  for (const auto& [controller, block, key] : edits) {
+    std::string typed = text.count(key) ? text.at(key) : "";
+    if (key == "input") typed = block == "user" ? "{t: time, u: sensor.st.w_x}" : "[sensor.st.q_x, ref]";
+    if (key == "gain") typed = block == "attitude" ? "3" : "[[1, 2, 3], [4, 5, 6]]";
+    ExpectTypedValueReachesTheFile(base, BlockItem(base, controller, block), key, typed);
+  }
+  // The block form of each type: the fields it shows are the keys the writer writes.
+  const SpecItem pid = BlockItem(base, "acs", "pid");
+  EXPECT_TRUE(FindField(SpecSection::kControllerBlock, "kp")->applies(base, pid.index));
+  EXPECT_FALSE(FindField(SpecSection::kControllerBlock, "gain")->applies(base, pid.index));
+  EXPECT_FALSE(FindField(SpecSection::kControllerBlock, "sample_period")->applies(base, pid.index));
+  EXPECT_EQ(ItemPath(base, pid), "controllers[acs].blocks[pid]");
+  EXPECT_EQ(ItemName(base, pid), "pid");
+}
+
+TEST(SpecFieldsControl, ControllerFieldsReachTheFile) {
+  const ModelSpec base = Sample("three_axis_slew.yaml");
+  const SpecItem acs{SpecSection::kController, 0};
+  ExpectTypedValueReachesTheFile(base, acs, "outputs",
+                                 "{wheel.rw1.torque: \"distribution[1]\", wheel.rw2.torque: \"distribution[0]\"}");
+  ModelSpec declared = base;
+  FindField(SpecSection::kController, "roles")->set(&declared, 0, true);
+  ExpectTypedValueReachesTheFile(declared, acs, "roles.sensor_signals", "[sensor.st.q_x, sensor.st.q_y]");
+  ExpectTypedValueReachesTheFile(declared, acs, "roles.plant_inputs", "[wheel.rw1.torque]");
+  // The scissored CMG sample has a controller too.
+  const ModelSpec cmg = Sample("cmg_scissored_slew.yaml");
+  ASSERT_FALSE(cmg.controllers.empty());
+  const FieldDescriptor* input = FindField(SpecSection::kControllerBlock, "input");
+  ASSERT_TRUE(input->applies(cmg, 0) || cmg.controllers[0].blocks[0].inputs.empty());
+  EXPECT_EQ(std::get<std::string>(input->get(cmg, 0)).empty(), cmg.controllers[0].blocks[0].inputs.empty());
+}
+
+// Text the reader rejects is rejected by the editor with the reader's own message.
+TEST(SpecFieldsControl, ParseRejectsWhatTheReaderRejects) {
+  const ModelSpec base = Sample("three_axis_slew.yaml");
+  const std::string model = FormatModelText(base);
+  auto reader_error = [&](const std::string& from, const std::string& to) {
+    std::string text = model;
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    Diagnostics d;
+    ReadModelText(text, "mem.yaml", &d);
+    EXPECT_TRUE(d.has_errors()) << to;
+    return d.items().empty() ? std::string() : d.items().front().message;
+  };
+  const SpecItem pid = BlockItem(base, "acs", "pid");
+  struct Case {
+    std::string key, typed, in_file, replaced;
+  };
+  const std::vector<Case> cases = {
+      {"kp", "fast", "kp: 3.5", "kp: fast"},
+      {"limits", "[1]", "limits: [-0.3, 0.3]", "limits: [1]"},
+      {"derivative_time_constant", "3 kg", "derivative_time_constant: 0.5", "derivative_time_constant: 3 kg"},
+      {"input", "{a: time}", "input: error", "input: {a: time}"},
+  };
+  for (const Case& c : cases) {
+    const FieldDescriptor* f = FindField(SpecSection::kControllerBlock, c.key);
+    FieldValue v;
+    std::string error, hint;
+    EXPECT_FALSE(ParseItemFieldText(*f, &base, pid.index, c.typed, &v, &error, &hint)) << c.key;
+    EXPECT_EQ(error, reader_error(c.in_file, c.replaced)) << c.key;
+  }
+  // A key the block type does not use.
+  control::BlockSpec gain;
+  std::string error, hint;
+  EXPECT_FALSE(ParseBlockKeyText("kp", "1", &gain, &error, &hint));
+  EXPECT_EQ(error, "key 'kp' is not used by block type gain");
+}
+
+TEST(SpecFieldsControl, DiagnosticPathsResolveToBlocks) {
+  const ModelSpec spec = Sample("three_axis_slew.yaml");
+  SpecItem item;
+  std::string key;
+  ASSERT_TRUE(ResolveFieldPath(spec, "controllers[acs].blocks[pid].kd", &item, &key));
+  EXPECT_EQ(item, BlockItem(spec, "acs", "pid"));
+  EXPECT_EQ(key, "kd");
+  ASSERT_TRUE(ResolveFieldPath(spec, "controllers[acs].blocks[1]", &item, &key));
+  EXPECT_EQ(item, (SpecItem{SpecSection::kControllerBlock, 1}));
+  EXPECT_EQ(key, "");
+  ASSERT_TRUE(ResolveFieldPath(spec, "controllers[acs].outputs", &item, &key));
+  EXPECT_EQ(item, (SpecItem{SpecSection::kController, 0}));
+  EXPECT_EQ(ControllerBlockOf(spec, SectionSize(spec, SpecSection::kControllerBlock)).first, -1);
+}
+
+// Renaming a block (the form's name field goes through RenameItem) renames its references in
+// its controller ("pid", "pid[0]") and nothing else; names are unique per controller.
+TEST(SpecFieldsControl, RenamingABlockRenamesItsReferences) {
+  ModelSpec spec = Sample("three_axis_slew.yaml");
+  const SpecItem pid = BlockItem(spec, "acs", "pid");
+  std::string error;
+  EXPECT_FALSE(RenameItem(&spec, pid, "error", &error));
+  EXPECT_NE(error.find("already used in controllers[acs]"), std::string::npos) << error;
+  ASSERT_TRUE(RenameItem(&spec, BlockItem(spec, "acs", "distribution"), "mix", &error)) << error;
+  ASSERT_TRUE(RenameItem(&spec, pid, "law", &error)) << error;
+  const control::ControllerSpec& acs = spec.controllers[0];
+  EXPECT_EQ(acs.blocks[BlockItem(spec, "acs", "mix").index].inputs[0].name, "law");
+  EXPECT_EQ(acs.outputs[0].source.name, "mix[0]");
+  Diagnostics d;
+  const ModelSpec back = ReadModelText(FormatModelText(spec), "mem.yaml", &d);
+  ASSERT_FALSE(d.has_errors()) << d.FormatAll();
+  EXPECT_EQ(back.controllers[0].outputs[3].source.name, "mix[3]");
+  // Removing a block removes just it.
+  const size_t blocks = spec.controllers[0].blocks.size();
+  EXPECT_EQ(RemoveItem(&spec, BlockItem(spec, "acs", "target")),
+            std::vector<std::string>{"controllers[acs].blocks[target]"});
+  EXPECT_EQ(spec.controllers[0].blocks.size(), blocks - 1);
+}
+
+ModelSpec WithThermal() {
+  ModelSpec spec = Sample("hub_appendage.yaml");
+  for (const char* name : {"tip", "mid"}) {  // the sample has no sensors: two on the boom
+    SensorSpec s;
+    s.name = name;
+    s.point.body = "boom";
+    spec.sensors.push_back(s);
+  }
+  ThermalSpec t;
+  t.body = "boom";
+  t.sensor = spec.sensors.front().name;
+  t.xi_sun = Eigen::VectorXd::Zero(spec.bodies[1].flexible->num_modes);
+  spec.thermal.push_back(t);
+  Diagnostics d;  // as the reader completes it (the sensors' modal data)
+  const ModelSpec read = ReadModelText(FormatModelText(spec), "mem.yaml", &d);
+  EXPECT_FALSE(d.has_errors()) << d.FormatAll();
+  return read;
+}
+
+TEST(SpecFieldsThermal, FieldsReachTheFile) {
+  const ModelSpec base = WithThermal();
+  const SpecItem thermal{SpecSection::kThermal, 0};
+  EXPECT_EQ(ItemPath(base, thermal), "thermal[0]");
+  ExpectTypedValueReachesTheFile(base, thermal, "normal", "l");
+  ExpectTypedValueReachesTheFile(base, thermal, "sensor", base.sensors.back().name);
+  ExpectTypedValueReachesTheFile(base, thermal, "xi_sun", "[0.001, 0, 0, 0, 0, 0]");
+  ExpectTypedValueReachesTheFile(base, thermal, "model", "command");
+  const FieldDescriptor* xi = FindField(SpecSection::kThermal, "xi_sun");
+  FieldValue v;
+  std::string error, hint, reader_error;
+  EXPECT_FALSE(ParseFieldText(*xi, "0.5", &v, &error, &hint));
+  EXPECT_EQ(error, "expected a list of modal amplitudes, got '0.5'") << error;
+}
+
+TEST(SpecFieldsFlexible, InitialModalStateAndMatrices) {
+  const ModelSpec base = Sample("hub_appendage.yaml");
+  const SpecItem boom{SpecSection::kBody, 1};
+  const int n = base.bodies[1].flexible->num_modes;
+  ASSERT_GT(n, 1);
+  std::string xi = "[0.01";
+  for (int k = 1; k < n; ++k) xi += ", 0";
+  ExpectTypedValueReachesTheFile(base, boom, "flexible.initial.xi", xi + "]");
+  ExpectTypedValueReachesTheFile(base, boom, "flexible.initial.xi_dot", xi + "]");
+  // Wrong length: the reader's message, from the reader's code.
+  const FieldDescriptor* f = FindField(SpecSection::kBody, "flexible.initial.xi");
+  FieldValue v;
+  std::string error, hint, reader_error, reader_hint;
+  EXPECT_FALSE(ParseItemFieldText(*f, &base, 1, "[1, 2]", &v, &error, &hint));
+  Eigen::VectorXd out;
+  EXPECT_FALSE(ParseVectorText("[1, 2]", kDimensionless, n, &out, &reader_error, &reader_hint));
+  EXPECT_EQ(error, reader_error);
+  EXPECT_EQ(error, "expected " + std::to_string(n) + " values, got 2");
+
+  // A matrix edited whole: one entry changed, written, read back.
+  const FieldDescriptor* k = FindField(SpecSection::kBody, "flexible.stiffness");
+  ASSERT_NE(k, nullptr);
+  ModelSpec spec = base;
+  Eigen::MatrixXd stiffness = std::get<MatrixValue>(k->get(spec, 1)).value;
+  stiffness(0, 0) *= 1.5;
+  k->set(&spec, 1, MatrixValue{stiffness});
+  Diagnostics d;
+  const ModelSpec back = ReadModelText(FormatModelText(spec), "mem.yaml", &d);
+  ASSERT_FALSE(d.has_errors()) << d.FormatAll();
+  EXPECT_TRUE(k->get(back, 1) == FieldValue(MatrixValue{stiffness}));
+  // Modal integrals of a modal-integral body.
+  Diagnostics dg;
+  const ModelSpec good = ReadModelFile(test::SourcePath("tests/unit/io/data/good_spacecraft.yaml"), &dg);
+  ASSERT_FALSE(dg.has_errors()) << dg.FormatAll();
+  for (size_t b = 0; b < good.bodies.size(); ++b) {
+    const FieldDescriptor* a = FindField(SpecSection::kBody, "flexible.modal_integrals.c");
+    if (!a->applies(good, int(b))) continue;
+    ModelSpec edited = good;
+    Eigen::MatrixXd c = std::get<MatrixValue>(a->get(edited, int(b))).value;
+    ASSERT_EQ(c.cols(), 3);
+    c(1, 2) += 0.25;
+    a->set(&edited, int(b), MatrixValue{c});
+    Diagnostics d2;
+    const ModelSpec back2 = ReadModelText(FormatModelText(edited), "mem.yaml", &d2);
+    EXPECT_TRUE(a->get(back2, int(b)) == FieldValue(MatrixValue{c}));
+  }
+}
+
+TEST(SpecFieldsFlexible, SideFilesAreReadAndCheckedByTheReader) {
+  const ModelSpec base = Sample("hub_appendage.yaml");
+  const FieldDescriptor* nodes = FindField(SpecSection::kBody, "flexible.finite_element.nodes");
+  ASSERT_NE(nodes, nullptr);
+  ASSERT_TRUE(nodes->load_file);
+  FieldValue v;
+  std::string error, hint;
+  // The sample's own file reads back the sample's nodes.
+  ASSERT_TRUE(nodes->load_file(base, 1, "data/appendage_boom/nodes.txt", &v, &error, &hint)) << error;
+  EXPECT_TRUE(v == nodes->get(base, 1));
+  // A missing file and a file of the wrong shape: the reader's messages.
+  EXPECT_FALSE(nodes->load_file(base, 1, "data/appendage_boom/missing.txt", &v, &error, &hint));
+  EXPECT_NE(error.find("missing.txt"), std::string::npos) << error;
+  EXPECT_FALSE(nodes->load_file(base, 1, "data/appendage_boom/mass.txt", &v, &error, &hint));
+  EXPECT_NE(error.find("expected"), std::string::npos) << error;
+  EXPECT_NE(error.find("one row x, y, z per node"), std::string::npos) << error;
 }
 
 }  // namespace
