@@ -31,6 +31,7 @@
 #include "app/workbench/view3d_link.h"
 #include "app/workbench/start_page.h"
 #include "widgets/diagnostics_view.h"
+#include "widgets/analysis/root_locus_widget.h"
 #include "widgets/model_tree.h"
 #include "widgets/property_form.h"
 #include "widgets/topology_scene.h"
@@ -87,6 +88,8 @@ MainWindow::MainWindow(const QString& samples_dir, int autosave_ms, QWidget* par
     if (menu->title() == tr("&Analysis")) menu->addAction(linearize_here);
   // Picking a mode shows it in 3-D.
   connect(analysis_docks_, &AnalysisDocks::modeSelected, this, [this] { central_tabs_->setCurrentWidget(view3d_panel_); });
+  connect(analysis_docks_->rootLocus(), &widgets::RootLocusWidget::closedLoopPoleSelected, this,
+          [this] { central_tabs_->setCurrentWidget(view3d_panel_); });
 
   connect(document_, &Document::replaced, this, [this] {
     has_selection_ = false;

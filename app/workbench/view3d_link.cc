@@ -6,7 +6,10 @@
 #include "app/workbench/document.h"
 #include "app/workbench/run_docks.h"
 #include "app/workbench/run_panel.h"
+#include "app/workbench/transfer_function_panel.h"
 #include "core/linear/mode_deformation.h"
+#include "core/linear/root_locus.h"
+#include "widgets/analysis/root_locus_widget.h"
 #include "widgets/view3d/view3d_panel.h"
 
 namespace flexdyn::workbench {
@@ -30,6 +33,8 @@ View3dLink::View3dLink(Document* document, RunDocks* runs, AnalysisDocks* analys
     following_time_ = false;
   });
   connect(analysis_, &AnalysisDocks::modeSelected, this, &View3dLink::showMode);
+  connect(analysis_->rootLocus(), &widgets::RootLocusWidget::closedLoopPoleSelected, this,
+          &View3dLink::showClosedLoopMode);
   showDocumentModel();
 }
 
@@ -51,8 +56,35 @@ void View3dLink::showRun(int id) {
 bool View3dLink::showMode(int index) {
   const LinearModel* lm = analysis_->analysis()->current();
   if (lm == nullptr || index < 0 || index >= static_cast<int>(lm->modes.size())) return false;
+  return animate(*lm->model, lm->modes[index], lm->sys.state_names);
+}
+
+bool View3dLink::showClosedLoopMode(int index) {
+  const LinearModel* lm = analysis_->analysis()->current();
+  const KeptTransferFunction* tf = analysis_->transferFunctionPanel()->current();
+  widgets::RootLocusWidget* locus = analysis_->rootLocus();
+  if (lm == nullptr || tf == nullptr || index < 0 || index >= locus->shownClosedLoopPoles().size())
+    return false;
+  const std::complex<double> pole = locus->shownClosedLoopPoles()(index);
+  linear::StateSpace closed;
+  try {
+    closed = linear::MakeClosedLoop(tf->siso, locus->gain());
+  } catch (const std::exception&) {
+    return false;
+  }
+  // The closed-loop mode whose eigenvalue is the picked pole.
+  const std::vector<linear::Mode> modes = linear::CalcModes(closed, true);
+  if (modes.empty()) return false;
+  const auto nearest = std::min_element(modes.begin(), modes.end(), [&](const linear::Mode& a, const linear::Mode& b) {
+    return std::abs(a.eigenvalue - pole) < std::abs(b.eigenvalue - pole);
+  });
+  return animate(*lm->model, *nearest, closed.state_names);
+}
+
+bool View3dLink::animate(const Model& model, const linear::Mode& mode,
+                         const std::vector<std::string>& state_names) {
   const std::vector<linear::BodyModeDeformation> deformations =
-      linear::CalcModeDeformations(*lm->model, lm->modes[index], lm->sys.state_names);
+      linear::CalcModeDeformations(model, mode, state_names);
   // Display scale only: the largest node translation becomes 5 % of the largest body extent.
   double largest = 0.0, extent = 0.0;
   for (const linear::BodyModeDeformation& d : deformations) {

@@ -4,6 +4,11 @@
 // time and the plots' time cursor follow each other; a mode picked in the Eigenvalues dock is
 // animated on the FE bodies (linear::CalcModeDeformations of the current linear model).
 #include <QObject>
+#include <string>
+#include <vector>
+
+#include "core/linear/eigen_analysis.h"
+#include "core/model/model.h"
 
 namespace flexdyn::view3d {
 class View3dPanel;
@@ -25,9 +30,13 @@ class View3dLink : public QObject {
   int shownRun() const { return shown_run_; }
   /// Animates mode `index` of the current linear model; false if it deforms no FE body.
   bool showMode(int index);
+  /// Animates the closed-loop mode of closed-loop pole `index` of the root-locus dock (the mode
+  /// shape of A - k B C at its gain k, of the current transfer function's loop).
+  bool showClosedLoopMode(int index);
 
  private:
   void showRun(int id);
+  bool animate(const Model& model, const linear::Mode& mode, const std::vector<std::string>& state_names);
   void showDocumentModel();
 
   Document* document_;

@@ -172,6 +172,19 @@ Eigen::VectorXcd CalcClosedLoopPoles(const StateSpace& loop, double k) {
   return PolesAt(MakeControllerHessenberg(loop), k);
 }
 
+StateSpace MakeClosedLoop(const StateSpace& loop, double k) {
+  if (loop.num_inputs() != 1 || loop.num_outputs() != 1)
+    throw std::invalid_argument("closed loop: the loop must have one input and one output");
+  const double denom = 1.0 + k * loop.D(0, 0);
+  if (denom == 0.0) throw std::invalid_argument("closed loop: 1 + k D = 0 (algebraic loop)");
+  StateSpace cl = loop;
+  cl.A = loop.A - (k / denom) * loop.B * loop.C;
+  cl.B = loop.B / denom;
+  cl.C = loop.C / denom;
+  cl.D = loop.D / denom;
+  return cl;
+}
+
 RootLocus CalcRootLocus(const StateSpace& loop, const RootLocusOptions& options) {
   const TransferFunction tf = CalcTransferFunction(loop);
   const int n = loop.num_states();

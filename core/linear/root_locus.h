@@ -70,6 +70,12 @@ RootLocus CalcRootLocus(const StateSpace& loop, const RootLocusOptions& options 
 /// Closed-loop poles at one gain k (eigenvalues of A - k/(1 + kD) B C).
 Eigen::VectorXcd CalcClosedLoopPoles(const StateSpace& loop, double k);
 
+/// The closed loop of `loop` (1 input, 1 output) under the gain k (1 + k L = 0, the root
+/// locus's convention): A - k/(1 + kD) B C, B/(1 + kD), C/(1 + kD), D/(1 + kD), same names.
+/// Its eigenvectors are the closed-loop mode shapes. Throws std::invalid_argument for a loop
+/// that is not SISO or when 1 + k D = 0 (algebraic loop).
+StateSpace MakeClosedLoop(const StateSpace& loop, double k);
+
 /// The gain that puts a closed-loop pole at s: k = -1/L(s). For s on the locus k is real; off the
 /// locus `angle_error_deg` says how far arg(-1/L(s)) is from 0 (k > 0) or 180 deg (k < 0).
 struct LocusPoint {

@@ -22,6 +22,10 @@
 #include "app/workbench/frequency_panel.h"
 #include "app/workbench/spec_commands.h"
 #include "app/workbench/time_response_panel.h"
+#include "app/workbench/view3d_link.h"
+#include "widgets/view3d/mode_animator.h"
+#include "widgets/view3d/view3d_panel.h"
+#include <QTabWidget>
 #include "widgets/time_history_plot.h"
 #include "core/linear/root_locus.h"
 #include "widgets/analysis/bode_plot.h"
@@ -292,6 +296,29 @@ class WorkbenchAnalysisTest : public QObject {
     QVERIFY(QTest::qWaitFor([&] { return !w->runDocks()->runs()->isRunning(run); }, 30000));
     QVERIFY(panel->setRunOverlay(run, "H_z"));
     QVERIFY(!panel->setRunOverlay(run, "no_such_column"));
+  }
+
+  // Picking a closed-loop pole in the root-locus table animates its closed-loop mode (A - k B C)
+  // on the FE solar arrays in the 3-D view.
+  void closedLoopPoleAnimatesItsMode() {
+    auto w = t::OpenSampleWindow("three_axis_slew.yaml");
+    QVERIFY(w);
+    LinearAnalysis* analysis = w->analysisDocks()->analysis();
+    w->analysisDocks()->linearizationPanel()->linearize();
+    QVERIFY(WaitLinearized(analysis));
+    QVERIFY(w->analysisDocks()->transferFunctionPanel()->compute("III", "1", "1"));
+    flexdyn::widgets::RootLocusWidget* locus = w->analysisDocks()->rootLocus();
+    locus->setGain(1.0);
+    QVERIFY(QTest::qWaitFor([&] { return !locus->isLocusComputing() && locus->shownPolesExact(); }, 30000));
+    int bending = -1;
+    for (int r = 0; r < locus->shownClosedLoopPoles().size(); ++r)
+      if (locus->shownClosedLoopPoles()(r).imag() > 1.0) bending = r;  // an array bending mode
+    QVERIFY(bending >= 0);
+    QVERIFY(!w->view3dPanel()->modeAnimator()->isRunning());
+    QTableView* poles = locus->poleView();
+    poles->setCurrentIndex(poles->model()->index(bending, 0));  // the user's pick
+    QVERIFY(w->view3dPanel()->modeAnimator()->isRunning());
+    QCOMPARE(w->centralTabs()->currentWidget(), static_cast<QWidget*>(w->view3dPanel()));
   }
 };
 

@@ -112,6 +112,12 @@ QWidget* RootLocusWidget::makeControls() {
   pole_view_->setSelectionBehavior(QAbstractItemView::SelectRows);
   grid->addWidget(pole_view_, 3, 0, 1, 2);
   grid->setRowStretch(3, 1);
+  pole_view_->setSelectionMode(QAbstractItemView::SingleSelection);
+  pole_view_->setToolTip(tr("Select a closed-loop pole to animate its mode in the 3-D view"));
+  connect(pole_view_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+          [this](const QModelIndex& current) {
+            if (current.isValid()) emit closedLoopPoleSelected(current.row());
+          });
 
   connect(gain_slider_, &QSlider::valueChanged, this, &RootLocusWidget::onSliderMoved);
   connect(gain_slider_, &QSlider::sliderReleased, this, &RootLocusWidget::requestExact);

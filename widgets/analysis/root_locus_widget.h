@@ -77,6 +77,7 @@ class RootLocusWidget : public QWidget {
   QSlider* gainSlider() const { return gain_slider_; }
   QLineEdit* gainEdit() const { return gain_edit_; }
   PoleTableModel* poleTable() const { return pole_table_; }
+  QTableView* poleView() const { return pole_view_; }
   QLabel* readoutLabel() const { return readout_label_; }
   RootLocusWorker* worker() const { return worker_; }
 
@@ -91,6 +92,9 @@ class RootLocusWidget : public QWidget {
   void exactPolesShown();
   void stepResponseShown();
   void computeFailed(const QString& message);
+  /// A closed-loop pole was picked in the pole table (index in shownClosedLoopPoles()), e.g. to
+  /// animate its closed-loop mode.
+  void closedLoopPoleSelected(int index);
 
  private:
   enum class GainSource { kProgram, kSlider, kEdit, kDrag };

@@ -11,17 +11,7 @@
 namespace flexdyn::widgets {
 
 linear::StateSpace MakeClosedLoopAtGain(const linear::StateSpace& loop, double k) {
-  if (loop.num_inputs() != 1 || loop.num_outputs() != 1) {
-    throw std::invalid_argument("closed loop: the loop must have one input and one output");
-  }
-  const double denom = 1.0 + k * loop.D(0, 0);
-  if (denom == 0.0) throw std::invalid_argument("closed loop: 1 + k D = 0 (algebraic loop)");
-  linear::StateSpace cl = loop;
-  cl.A = loop.A - (k / denom) * loop.B * loop.C;
-  cl.B = loop.B / denom;
-  cl.C = loop.C / denom;
-  cl.D = loop.D / denom;
-  return cl;
+  return linear::MakeClosedLoop(loop, k);  // core/linear/root_locus.h
 }
 
 double CalcStepDuration_s(const Eigen::VectorXcd& poles) {
