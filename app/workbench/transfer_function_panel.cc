@@ -1,5 +1,7 @@
 #include "app/workbench/transfer_function_panel.h"
 
+#include "widgets/analysis/s_plane_plot.h"
+
 #include <QComboBox>
 #include <QCompleter>
 #include <QFontDatabase>
@@ -69,6 +71,8 @@ TransferFunctionPanel::TransferFunctionPanel(LinearAnalysis* analysis, QWidget* 
   result_->setReadOnly(true);
   result_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   list_ = new QListWidget;
+  pole_zero_ = new widgets::SPlanePlot;
+  pole_zero_->setMinimumHeight(200);
 
   auto* form = new QFormLayout;
   form->addRow(tr("Type"), type_);
@@ -83,7 +87,10 @@ TransferFunctionPanel::TransferFunctionPanel(LinearAnalysis* analysis, QWidget* 
   layout->addLayout(form);
   layout->addLayout(buttons);
   layout->addWidget(status_);
-  layout->addWidget(result_, 2);
+  auto* result_row = new QHBoxLayout;
+  result_row->addWidget(result_, 1);
+  result_row->addWidget(pole_zero_, 1);
+  layout->addLayout(result_row, 2);
   layout->addWidget(new QLabel(tr("Kept (checked: shown in Bode, Nichols, Nyquist, root locus)")));
   layout->addWidget(list_, 1);
 
@@ -184,6 +191,9 @@ void TransferFunctionPanel::showResult() {
   text += tr("poles (%1):\n  %2\n").arg(tf.poles.size()).arg(RootList(tf.poles));
   text += tr("zeros (%1):\n  %2\n").arg(tf.zeros.size()).arg(RootList(tf.zeros));
   result_->setPlainText(text);
+  pole_zero_->setPoles(tf.poles);
+  pole_zero_->setZeros(tf.zeros);
+  pole_zero_->fitView();
 }
 
 int TransferFunctionPanel::keepCurrent() {

@@ -2,7 +2,7 @@
 // The Transfer functions dock (issue 12 §3): a SISO transfer function of the current linear
 // model, set up by name — one input/output channel, or a report type I..VII (CR-144020 ch. III)
 // of the plant/controller loop — with its poles, zeros, root gain, Bode gain and relative degree
-// (what `flexdyn-cli tf` prints). Several can be kept; the kept and checked ones are what the
+// (what `flexdyn-cli tf` prints) and its pole-zero map. Several can be kept; the kept and checked ones are what the
 // frequency-response and root-locus panels show.
 #include <QWidget>
 #include <vector>
@@ -15,6 +15,10 @@ class QLabel;
 class QListWidget;
 class QPlainTextEdit;
 class QPushButton;
+
+namespace flexdyn::widgets {
+class SPlanePlot;
+}  // namespace flexdyn::widgets
 
 namespace flexdyn::workbench {
 
@@ -45,6 +49,8 @@ class TransferFunctionPanel : public QWidget {
   QComboBox* typeBox() const { return type_; }
   QComboBox* inputBox() const { return input_; }
   QComboBox* outputBox() const { return output_; }
+  /// The pole-zero map of the current transfer function.
+  widgets::SPlanePlot* poleZeroMap() const { return pole_zero_; }
 
  signals:
   /// A transfer function was computed (the current one changed).
@@ -65,6 +71,7 @@ class TransferFunctionPanel : public QWidget {
   QLabel* status_;
   QPlainTextEdit* result_;
   QListWidget* list_;
+  widgets::SPlanePlot* pole_zero_;
   std::optional<KeptTransferFunction> current_;
   std::vector<KeptTransferFunction> kept_;
 };

@@ -2,6 +2,8 @@
 
 #include <QGridLayout>
 #include <QHeaderView>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
@@ -112,6 +114,35 @@ QWidget* RootLocusWidget::makeControls() {
   pole_view_->setSelectionBehavior(QAbstractItemView::SelectRows);
   grid->addWidget(pole_view_, 3, 0, 1, 2);
   grid->setRowStretch(3, 1);
+  // Design region: minimum damping, minimum natural frequency, maximum settling time (0 = off).
+  auto* region = new QWidget();
+  auto* region_row = new QHBoxLayout(region);
+  region_row->setContentsMargins(0, 0, 0, 0);
+  auto spin = [region_row](const QString& label, double max, const QString& suffix, const QString& tip) {
+    auto* box = new QDoubleSpinBox();
+    box->setRange(0.0, max);
+    box->setDecimals(3);
+    box->setSuffix(suffix);
+    box->setSpecialValueText(QStringLiteral("off"));
+    box->setToolTip(tip);
+    region_row->addWidget(new QLabel(label));
+    region_row->addWidget(box, 1);
+    return box;
+  };
+  QDoubleSpinBox* min_zeta = spin(QStringLiteral("ζ ≥"), 1.0, QString(), QStringLiteral("Minimum damping ratio of every closed-loop pole"));
+  min_zeta->setSingleStep(0.05);
+  QDoubleSpinBox* min_wn = spin(QStringLiteral("ωn ≥"), 1e6, QStringLiteral(" rad/s"), QStringLiteral("Minimum natural frequency"));
+  QDoubleSpinBox* max_ts = spin(QStringLiteral("Ts ≤"), 1e6, QStringLiteral(" s"), QStringLiteral("Maximum 2 % settling time: Re(s) ≤ −4/Ts"));
+  grid->addWidget(region, 4, 0, 1, 2);
+  auto apply_region = [this, min_zeta, min_wn, max_ts]() {
+    PoleDesignSpec spec;
+    spec.min_zeta = min_zeta->value();
+    spec.min_wn_rad_s = min_wn->value();
+    spec.max_settling_time_s = max_ts->value();
+    setDesignSpec(spec);
+  };
+  for (QDoubleSpinBox* box : {min_zeta, min_wn, max_ts})
+    connect(box, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, apply_region);
   pole_view_->setSelectionMode(QAbstractItemView::SingleSelection);
   pole_view_->setToolTip(tr("Select a closed-loop pole to animate its mode in the 3-D view"));
   connect(pole_view_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
