@@ -1,5 +1,7 @@
 #include "widgets/run_series.h"
 
+#include "core/io/results_csv.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -78,40 +80,33 @@ int RunSeries::update() {
 }
 
 void RunSeries::appendMonitorRows(int first_row) {
+  // The drifts are the core's (io::AppendVectorDrift / AppendScalarDrift: flexdyn-plot's
+  // convention); this only appends them to the cached columns.
   int next = num_history_columns_;  // monitor columns in the order the constructor named them
+  const size_t first = static_cast<size_t>(first_row);
+  std::vector<double> norm, norm_drift, vector_drift;
   if (h_columns_[0] >= 0) {
-    const int norm = next++, norm_drift = next++, vector_drift = next++;
-    const std::vector<double>& hx = values_[h_columns_[0]];
-    const std::vector<double>& hy = values_[h_columns_[1]];
-    const std::vector<double>& hz = values_[h_columns_[2]];
-    for (int i = first_row; i < row_count_; ++i) {
-      appendValue(norm, std::sqrt(hx[i] * hx[i] + hy[i] * hy[i] + hz[i] * hz[i]));
-    }
-    const double h0 = values_[norm].front();
-    h_relative_ = std::abs(h0) > kZeroInitialValue;
-    const double scale = h_relative_ ? 1.0 / std::abs(h0) : 1.0;
-    for (int i = first_row; i < row_count_; ++i) {
-      appendValue(norm_drift, std::abs(values_[norm][i] - h0) * scale);
-      const double dx = hx[i] - hx[0], dy = hy[i] - hy[0], dz = hz[i] - hz[0];
-      appendValue(vector_drift, std::sqrt(dx * dx + dy * dy + dz * dz) * scale);
+    const int norm_column = next++, norm_drift_column = next++, vector_drift_column = next++;
+    h_relative_ = io::AppendVectorDrift(values_[h_columns_[0]], values_[h_columns_[1]],
+                                        values_[h_columns_[2]], first, &norm, &norm_drift,
+                                        &vector_drift, kZeroInitialValue);
+    for (size_t i = 0; i < norm.size(); ++i) {
+      appendValue(norm_column, norm[i]);
+      appendValue(norm_drift_column, norm_drift[i]);
+      appendValue(vector_drift_column, vector_drift[i]);
     }
   }
   if (l_columns_[0] >= 0) {
-    const int norm = next++;
-    const std::vector<double>& lx = values_[l_columns_[0]];
-    const std::vector<double>& ly = values_[l_columns_[1]];
-    const std::vector<double>& lz = values_[l_columns_[2]];
-    for (int i = first_row; i < row_count_; ++i) {
-      appendValue(norm, std::sqrt(lx[i] * lx[i] + ly[i] * ly[i] + lz[i] * lz[i]));
-    }
+    const int norm_column = next++;
+    io::AppendVectorDrift(values_[l_columns_[0]], values_[l_columns_[1]], values_[l_columns_[2]],
+                          first, &norm, &norm_drift, &vector_drift, kZeroInitialValue);
+    for (double v : norm) appendValue(norm_column, v);
   }
   if (energy_column_ >= 0) {
-    const int drift = next++;
-    const std::vector<double>& energy = values_[energy_column_];
-    const double e0 = energy.front();
-    energy_relative_ = std::abs(e0) > kZeroInitialValue;
-    const double scale = energy_relative_ ? 1.0 / std::abs(e0) : 1.0;
-    for (int i = first_row; i < row_count_; ++i) appendValue(drift, std::abs(energy[i] - e0) * scale);
+    const int drift_column = next++;
+    std::vector<double> drift;
+    energy_relative_ = io::AppendScalarDrift(values_[energy_column_], first, &drift, kZeroInitialValue);
+    for (double v : drift) appendValue(drift_column, v);
   }
 }
 

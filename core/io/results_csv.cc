@@ -192,12 +192,50 @@ std::vector<double> CalcRowNorm(const std::vector<double>& x, const std::vector<
   return norm;
 }
 
+double DriftScale(double y0, double absolute_floor, bool* relative) {
+  const bool is_relative = std::abs(y0) > absolute_floor;
+  if (relative != nullptr) *relative = is_relative;
+  return is_relative ? 1.0 / std::abs(y0) : 1.0;
+}
+
+bool AppendScalarDrift(const std::vector<double>& y, size_t first, std::vector<double>* drift,
+                       double absolute_floor) {
+  drift->clear();
+  if (y.empty()) return true;
+  bool relative = true;
+  const double scale = DriftScale(y.front(), absolute_floor, &relative);
+  for (size_t i = first; i < y.size(); ++i) drift->push_back(std::abs(y[i] - y.front()) * scale);
+  return relative;
+}
+
+bool AppendVectorDrift(const std::vector<double>& x, const std::vector<double>& y,
+                       const std::vector<double>& z, size_t first, std::vector<double>* norm,
+                       std::vector<double>* norm_drift, std::vector<double>* vector_drift,
+                       double absolute_floor) {
+  if (x.size() != y.size() || x.size() != z.size())
+    throw std::invalid_argument("AppendVectorDrift: the three series differ in length");
+  norm->clear();
+  norm_drift->clear();
+  vector_drift->clear();
+  if (x.empty()) return true;
+  const double norm0 = std::sqrt(x[0] * x[0] + y[0] * y[0] + z[0] * z[0]);
+  bool relative = true;
+  const double scale = DriftScale(norm0, absolute_floor, &relative);
+  for (size_t i = first; i < x.size(); ++i) {
+    const double n = std::sqrt(x[i] * x[i] + y[i] * y[i] + z[i] * z[i]);
+    const double dx = x[i] - x[0], dy = y[i] - y[0], dz = z[i] - z[0];
+    norm->push_back(n);
+    norm_drift->push_back(std::abs(n - norm0) * scale);
+    vector_drift->push_back(std::sqrt(dx * dx + dy * dy + dz * dz) * scale);
+  }
+  return relative;
+}
+
 ChangeFromInitial CalcChangeFromInitial(const std::vector<double>& y, double absolute_floor) {
   ChangeFromInitial change;
   if (y.empty()) return change;
   const double y0 = y.front();
-  change.relative = std::abs(y0) > absolute_floor;
-  const double scale = change.relative ? 1.0 / std::abs(y0) : 1.0;
+  const double scale = DriftScale(y0, absolute_floor, &change.relative);
   change.values.resize(y.size());
   for (size_t i = 0; i < y.size(); ++i) change.values[i] = (y[i] - y0) * scale;
   return change;
@@ -209,8 +247,7 @@ ChangeFromInitial CalcVectorDriftFromInitial(const std::vector<double>& x,
   const std::vector<double> norm = CalcRowNorm(x, y, z);
   ChangeFromInitial drift;
   if (norm.empty()) return drift;
-  drift.relative = norm.front() > absolute_floor;
-  const double scale = drift.relative ? 1.0 / norm.front() : 1.0;
+  const double scale = DriftScale(norm.front(), absolute_floor, &drift.relative);
   drift.values.resize(norm.size());
   for (size_t i = 0; i < norm.size(); ++i) {
     const double dx = x[i] - x[0], dy = y[i] - y[0], dz = z[i] - z[0];

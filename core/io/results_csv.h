@@ -69,6 +69,23 @@ struct ChangeFromInitial {
 /// (e.g. a body at rest has zero momentum, where a relative drift means nothing). Empty in, empty out.
 ChangeFromInitial CalcChangeFromInitial(const std::vector<double>& y, double absolute_floor = 1e-12);
 
+/// The drift convention of every monitor (flexdyn-plot and the workbench's live monitors): the
+/// factor that turns a change from the initial value into a drift, 1/|y0|, or 1 (the absolute
+/// change) when |y0| <= absolute_floor; *relative (optional) says which.
+double DriftScale(double y0, double absolute_floor = 1e-12, bool* relative = nullptr);
+
+/// Magnitudes of the drifts of rows [first, size) of growing series, for plots that append as a
+/// run goes (rows before `first` are not recomputed; y0 is always row 0). Each output is cleared
+/// and gets one value per new row:
+///   scalar: |y - y0| s;   vector v = (x, y, z): |v|, ||v| - |v0|| s and |v - v0| s,
+/// with s = DriftScale of |y0| or |v0|. Returns whether the drift is relative.
+bool AppendScalarDrift(const std::vector<double>& y, size_t first, std::vector<double>* drift,
+                       double absolute_floor = 1e-12);
+bool AppendVectorDrift(const std::vector<double>& x, const std::vector<double>& y,
+                       const std::vector<double>& z, size_t first, std::vector<double>* norm,
+                       std::vector<double>* norm_drift, std::vector<double>* vector_drift,
+                       double absolute_floor = 1e-12);
+
 /// Drift of a vector series v = (x, y, z) from its first sample: |v - v0| / |v0|, or the absolute
 /// |v - v0| if |v0| <= absolute_floor. Catches direction errors that the drift of |v| misses (a
 /// conserved inertial momentum vector must keep its direction too). Throws std::invalid_argument

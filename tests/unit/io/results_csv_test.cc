@@ -136,3 +136,34 @@ TEST(ResultsCsvTest, VectorDriftSeesARotationThatKeepsTheNorm) {
 
 }  // namespace
 }  // namespace flexdyn::io
+
+namespace flexdyn::io {
+namespace {
+
+// The incremental drifts of the live monitors equal the whole-run ones of flexdyn-plot, however
+// the rows arrive.
+TEST(ResultsDriftTest, AppendedDriftsEqualTheWholeRunOnes) {
+  const std::vector<double> x = {1.0, 1.1, 0.9, 1.2, 1.0}, y = {0.0, 0.1, -0.2, 0.05, 0.3},
+                            z = {2.0, 2.0, 2.1, 1.9, 2.05};
+  const ChangeFromInitial whole = CalcVectorDriftFromInitial(x, y, z);
+  std::vector<double> norm, norm_drift, vector_drift, all;
+  for (size_t first : {size_t{0}, size_t{2}, size_t{4}}) {
+    std::vector<double> xs(x.begin(), x.begin() + std::min<size_t>(first + 2, x.size()));
+    std::vector<double> ys(y.begin(), y.begin() + xs.size()), zs(z.begin(), z.begin() + xs.size());
+    EXPECT_TRUE(AppendVectorDrift(xs, ys, zs, first, &norm, &norm_drift, &vector_drift));
+    all.insert(all.end(), vector_drift.begin(), vector_drift.end());
+  }
+  ASSERT_EQ(all.size(), whole.values.size());
+  for (size_t i = 0; i < all.size(); ++i) EXPECT_DOUBLE_EQ(all[i], whole.values[i]);
+  std::vector<double> drift;
+  const std::vector<double> e = {10.0, 10.5, 9.0};
+  EXPECT_TRUE(AppendScalarDrift(e, 1, &drift));
+  ASSERT_EQ(drift.size(), 2u);
+  EXPECT_DOUBLE_EQ(drift[1], 0.1);
+  // An initial value of zero: absolute drift.
+  EXPECT_FALSE(AppendScalarDrift({0.0, 2.0}, 0, &drift));
+  EXPECT_DOUBLE_EQ(drift[1], 2.0);
+}
+
+}  // namespace
+}  // namespace flexdyn::io
