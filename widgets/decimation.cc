@@ -107,10 +107,16 @@ void DecimateSortedMinMax(const double* x, const double* y, int n, double x_lo, 
   int i = begin;
   while (i < end) {
     const int column = PixelColumnOf(x[i], x_lo, x_hi, num_columns);
+    // Galloping search from i: the probes stay near the samples just read (a binary search
+    // over all remaining samples would miss the cache on every probe of every column).
+    auto in_column = [&](double xi) { return PixelColumnOf(xi, x_lo, x_hi, num_columns) <= column; };
+    int step = 1, lo = i + 1;
+    while (lo + step < end && in_column(x[lo + step - 1])) {
+      lo += step;
+      step *= 2;
+    }
     const int stop = static_cast<int>(
-        std::partition_point(x + i, x + end,
-                             [&](double xi) { return PixelColumnOf(xi, x_lo, x_hi, num_columns) <= column; }) -
-        x);
+        std::partition_point(x + lo, x + std::min(end, lo + step), in_column) - x);
     GroupScan scan;
     int j = i;
     const int head_end = std::min(stop, (i + kB - 1) / kB * kB);
