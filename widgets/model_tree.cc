@@ -10,6 +10,7 @@ namespace {
 
 constexpr int kSectionRole = Qt::UserRole;
 constexpr int kIndexRole = Qt::UserRole + 1;
+constexpr int kGroupRole = Qt::UserRole + 2;  // a section group (no item: not selectable as one)
 
 struct Group {
   io::SpecSection section;
@@ -68,6 +69,7 @@ void ModelTree::setSpec(const ModelSpec& spec) {
   for (const Group& g : kGroups) {
     const int n = io::SectionSize(spec, g.section);
     auto* group = new QTreeWidgetItem(this, {QString(g.label), QString::number(n)});
+    group->setData(0, kGroupRole, static_cast<int>(g.section));
     for (int i = 0; i < n; ++i) {
       QString details;
       if (g.section == io::SpecSection::kBody)
@@ -132,18 +134,37 @@ void ModelTree::selectItem(const io::SpecItem& target) {
 
 void ModelTree::contextMenuEvent(QContextMenuEvent* event) {
   QTreeWidgetItem* item = itemAt(event->pos());
+  if (item && item->data(0, kGroupRole).isValid() &&
+      item->data(0, kGroupRole).toInt() == static_cast<int>(io::SpecSection::kController)) {
+    QMenu menu;
+    menu.addAction("Add controller", this,
+                   [this] { emit itemActionRequested({io::SpecSection::kController, -1}, "controller"); });
+    menu.exec(event->globalPos());
+    return;
+  }
   if (!item || !item->data(0, kSectionRole).isValid()) return;
   const io::SpecItem target{static_cast<io::SpecSection>(item->data(0, kSectionRole).toInt()),
                             item->data(0, kIndexRole).toInt()};
   if (target.index < 0) return;  // the model, simulation, environment
   QMenu menu;
   auto request = [this, target](const QString& action) { emit itemActionRequested(target, action); };
+  // One action per block type, requesting "<prefix><type>".
+  auto add_types = [&](const QString& title, const QString& prefix) {
+    QMenu* types = menu.addMenu(title);
+    for (const std::string& name : control::BlockTypeNames()) {
+      const QString type = QString::fromStdString(name);
+      types->addAction(type, this, [request, prefix, type] { request(prefix + type); });
+    }
+    menu.addSeparator();
+  };
   if (target.section == io::SpecSection::kBody) {
     menu.addAction("Add sensor", this, [request] { request("sensor"); });
     menu.addAction("Add momentum wheel", this, [request] { request("wheel"); });
     menu.addAction("Add 3-D shape", this, [request] { request("shape"); });
     menu.addSeparator();
   }
+  if (target.section == io::SpecSection::kController) add_types("Add block", "block:");
+  if (target.section == io::SpecSection::kControllerBlock) add_types("Change type", "type:");
   menu.addAction("Delete", this, [request] { request("delete"); });
   menu.exec(event->globalPos());
 }

@@ -19,7 +19,9 @@ class ModelTree : public QTreeWidget {
 
  signals:
   void itemSelected(const io::SpecItem& item);
-  /// Context-menu requests: "delete", or "sensor"/"wheel"/"shape" on a body.
+  /// Context-menu requests: "delete", or "sensor"/"wheel"/"shape" on a body; "controller" on the
+  /// Controllers group (item {kController, -1}); "block:<type>" on a controller (add a block of
+  /// that control::BlockTypeName); "type:<type>" on a controller block (change its type).
   void itemActionRequested(const io::SpecItem& item, const QString& action);
 
  protected:

@@ -1,6 +1,7 @@
 #include "app/workbench/graph_edit_controller.h"
 
 #include <QApplication>
+#include <algorithm>
 #include <QMessageBox>
 
 #include "app/workbench/spec_commands.h"
@@ -113,6 +114,57 @@ void GraphEditController::addShape(const QString& body) {
     return true;
   });
   emit itemCreated({SpecSection::kGeometry, index});
+}
+
+namespace {
+
+/// The BlockType spelled `name`, false if none is.
+bool ParseBlockType(const QString& name, control::BlockType* type) {
+  const std::vector<std::string>& names = control::BlockTypeNames();
+  const auto it = std::find(names.begin(), names.end(), name.toStdString());
+  if (it == names.end()) return false;
+  *type = control::BlockType(it - names.begin());
+  return true;
+}
+
+}  // namespace
+
+void GraphEditController::addController() {
+  const std::string name = UniqueItemName(document_->spec(), SpecSection::kController, "controller");
+  int index = -1;
+  PushSpecEdit(document_, QString("add controller %1").arg(QString::fromStdString(name)), [&](ModelSpec* spec) {
+    index = AddController(spec, name);
+    return true;
+  });
+  emit itemCreated({SpecSection::kController, index});
+}
+
+void GraphEditController::addBlock(int controller, const QString& type) {
+  control::BlockType t;
+  if (!ParseBlockType(type, &t) || controller < 0 ||
+      controller >= static_cast<int>(document_->spec().controllers.size()))
+    return;
+  const std::string name = UniqueBlockName(document_->spec(), controller, type.toStdString());
+  const QString path = QString::fromStdString(document_->spec().controllers[controller].name + "." + name);
+  int index = -1;
+  PushSpecEdit(document_, QString("add %1 block %2").arg(type, path), [&](ModelSpec* spec) {
+    index = AddControllerBlock(spec, controller, t, name);
+    return true;
+  });
+  emit itemCreated({SpecSection::kControllerBlock, index});
+}
+
+void GraphEditController::setBlockType(const SpecItem& block, const QString& type) {
+  control::BlockType t;
+  const auto [c, b] = io::ControllerBlockOf(document_->spec(), block.index);
+  if (block.section != SpecSection::kControllerBlock || c < 0 || !ParseBlockType(type, &t)) return;
+  if (document_->spec().controllers[c].blocks[b].type == t) return;
+  const QString path = QString::fromStdString(io::ItemPath(document_->spec(), block));
+  PushSpecEdit(document_, QString("change %1 to %2").arg(path, type), [&](ModelSpec* spec) {
+    SetControllerBlockType(spec, block.index, t);
+    return true;
+  });
+  emit itemCreated(block);  // the form shows the new type's keys
 }
 
 void GraphEditController::deleteItem(const SpecItem& item, bool confirm) {

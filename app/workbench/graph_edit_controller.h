@@ -1,6 +1,6 @@
 #pragma once
 // Turns the topology scene's requests (add body, connect, rename, delete, move, tidy, add
-// sensor/wheel) into undoable edits of the document, and keeps the scene showing the spec.
+// sensor/wheel/shape, controllers and their blocks) into undoable edits of the document, and keeps the scene showing the spec.
 #include <QObject>
 
 #include "app/workbench/document.h"
@@ -20,6 +20,14 @@ class GraphEditController : public QObject {
   void addWheel(const QString& body);
   /// A 3-D view shape (box; the FE mesh on FE bodies) on the body.
   void addShape(const QString& body);
+  /// An empty controller ("controller", "controller2", ...).
+  void addController();
+  /// A block of `type` (a control::BlockTypeName) with the type's defaults and no input, named
+  /// after its type, in controller `controller` (index).
+  void addBlock(int controller, const QString& type);
+  /// Changes the type of controller block `block` (kControllerBlock), resetting its parameters
+  /// (SetControllerBlockType); undo restores them.
+  void setBlockType(const io::SpecItem& block, const QString& type);
   /// Asks for confirmation listing the dependents unless `confirm` is false.
   void deleteItem(const io::SpecItem& item, bool confirm);
   void rename(const io::SpecItem& item, const QString& new_name);

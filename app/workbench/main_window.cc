@@ -156,12 +156,21 @@ void MainWindow::createDocks() {
   connect(tree_, &widgets::ModelTree::itemSelected, this, [this](const SpecItem& item) { select(item); });
   connect(tree_, &widgets::ModelTree::itemActionRequested, this, [this](const SpecItem& item, const QString& action) {
     if (action == "delete") return graph_edits_->deleteItem(item, true);
+    if (action == "controller") return graph_edits_->addController();
+    if (action.startsWith("block:")) return graph_edits_->addBlock(item.index, action.mid(6));
+    if (action.startsWith("type:")) return graph_edits_->setBlockType(item, action.mid(5));
     const QString body = QString::fromStdString(io::ItemName(document_->spec(), item));
     if (action == "sensor") graph_edits_->addSensor(body);
     if (action == "wheel") graph_edits_->addWheel(body);
     if (action == "shape") graph_edits_->addShape(body);
   });
-  connect(form_, &widgets::PropertyForm::fieldEdited, this, &MainWindow::onFieldEdited);
+  connect(form_, &widgets::PropertyForm::fieldEdited, this,
+          [this](const SpecItem& item, const io::FieldDescriptor* field, const io::FieldValue& value, int session) {
+            // A block's type resets its parameters: a whole-spec edit, so that undo restores them.
+            if (item.section == SpecSection::kControllerBlock && field->key == "type")
+              return graph_edits_->setBlockType(item, QString::fromStdString(std::get<std::string>(value)));
+            onFieldEdited(item, field, value, session);
+          });
   connect(form_, &widgets::PropertyForm::inputError, this, [this](const QString& m) {
     if (!m.isEmpty()) statusBar()->showMessage(m, 8000);
   });
@@ -229,6 +238,7 @@ void MainWindow::createActions() {
   QAction* add_shape = edit->addAction("Add 3-D &shape to the selected body", this, [this, selected_body] {
     if (!selected_body().isEmpty()) graph_edits_->addShape(selected_body());
   });
+  edit->addAction("Add &controller", this, [this] { graph_edits_->addController(); });
   QAction* remove = edit->addAction("&Delete selected", this, [this] {
     if (has_selection_ && selected_.index >= 0) graph_edits_->deleteItem(selected_, true);
   });

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <qwt_plot_curve.h>
 
+#include "core/io/matrix_file.h"
 #include "widgets/plot_export.h"
 #include "widgets/time_history_plot.h"
 
@@ -48,6 +49,13 @@ TimeResponsePanel::TimeResponsePanel(LinearAnalysis* analysis, RunManager* runs,
   kind_->addItem(tr("Step"), static_cast<int>(linear::InputSignal::Kind::kStep));
   kind_->addItem(tr("Impulse"), static_cast<int>(linear::InputSignal::Kind::kImpulse));
   kind_->addItem(tr("Sine"), static_cast<int>(linear::InputSignal::Kind::kSinusoid));
+  kind_->addItem(tr("Table from a file (t, u)"), static_cast<int>(linear::InputSignal::Kind::kTable));
+  constexpr int kFreeResponse = 100;  // not an InputSignal kind: no input, x0 from a mode
+  kind_->addItem(tr("Free response from a mode (initial condition)"), kFreeResponse);
+  table_file_ = new QLineEdit;
+  table_file_->setPlaceholderText(tr("columns t [s], u (as flexdyn-cli lsim --input-signal FILE)"));
+  mode_ = Number(1, 1, 1e6, 0, QString());
+  mode_->setToolTip(tr("Mode number in the Eigenvalues dock: x0 = amplitude · Re(v)"));
   amplitude_ = Number(1.0, -1e12, 1e12, 6, QString());
   frequency_ = Number(1.0, 0.0, 1e6, 6, QStringLiteral(" rad/s"));
   t_final_ = Number(10.0, 1e-6, 1e9, 4, QStringLiteral(" s"));
@@ -78,6 +86,8 @@ TimeResponsePanel::TimeResponsePanel(LinearAnalysis* analysis, RunManager* runs,
   form->addRow(tr("End time"), t_final_);
   form->addRow(tr("Step"), dt_);
   form->addRow(tr("Method"), method_);
+  form->addRow(tr("Input table"), table_file_);
+  form->addRow(tr("Mode"), mode_);
   form->addRow(tr("Outputs"), output_filter_);
   form->addRow(QString(), outputs_);
   auto* overlay_row = new QHBoxLayout;
@@ -98,7 +108,13 @@ TimeResponsePanel::TimeResponsePanel(LinearAnalysis* analysis, RunManager* runs,
   connect(compute_button, &QPushButton::clicked, this, [this]() {
     Setup setup;
     setup.input = input_->currentText();
-    setup.kind = static_cast<linear::InputSignal::Kind>(kind_->currentData().toInt());
+    const int kind = kind_->currentData().toInt();
+    if (kind == kFreeResponse) {
+      setup.initial_mode = static_cast<int>(mode_->value()) - 1;
+    } else {
+      setup.kind = static_cast<linear::InputSignal::Kind>(kind);
+    }
+    setup.table_file = table_file_->text();
     setup.amplitude = amplitude_->value();
     setup.frequency_rad_s = frequency_->value();
     setup.t_final_s = t_final_->value();
@@ -196,6 +212,28 @@ bool TimeResponsePanel::compute(const Setup& setup) {
   options.t_final_s = setup.t_final_s;
   options.dt_s = setup.dt_s;
   options.method = setup.method;
+  if (setup.initial_mode >= 0) {
+    if (setup.initial_mode >= static_cast<int>(lm->modes.size())) {
+      status_->setText(tr("There is no mode %1 (the model has %2).").arg(setup.initial_mode + 1).arg(lm->modes.size()));
+      return false;
+    }
+    // The free response of one mode: no input, the state starting on the mode's shape.
+    signal.kind = linear::InputSignal::Kind::kStep;
+    signal.amplitude = 0.0;
+    options.x0 = setup.amplitude * lm->modes[static_cast<size_t>(setup.initial_mode)].eigenvector.real();
+  } else if (signal.kind == linear::InputSignal::Kind::kTable) {
+    Diagnostics diagnostics;
+    const Eigen::MatrixXd table = io::ReadMatrixFile(setup.table_file.toStdString(), &diagnostics,
+                                                     SourceLoc{}, "input table");
+    if (diagnostics.has_errors() || table.cols() != 2 || table.rows() < 2) {
+      status_->setText(diagnostics.has_errors() ? QString::fromStdString(diagnostics.FormatAll()).trimmed()
+                                                : tr("%1: expected two columns t, u and at least two rows")
+                                                      .arg(setup.table_file));
+      return false;
+    }
+    for (Eigen::Index r = 0; r < table.rows(); ++r) signal.table_time.push_back(table(r, 0));
+    signal.table_value = table.col(1);
+  }
   const linear::StateSpace sys = lm->sys;
   input_names_ = sys.input_names;
   output_names_ = sys.output_names;

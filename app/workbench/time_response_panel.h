@@ -1,6 +1,6 @@
 #pragma once
-// The Time response dock (issue 12 §6): the linear model's response to a step, impulse or sine
-// on one input (CR-144020 III-75: exact discretization, or the report's Adams method III-76), as
+// The Time response dock (issue 12 §6): the linear model's response to a step, impulse, sine or
+// tabulated input on one input, or its free response from a mode's shape (an initial condition) (CR-144020 III-75: exact discretization, or the report's Adams method III-76), as
 // `flexdyn-cli lsim` computes it, with the chosen outputs plotted and, for comparison, the same
 // channel of a nonlinear run as its deviation from the run's first row.
 #include <QFutureWatcher>
@@ -37,6 +37,11 @@ class TimeResponsePanel : public QWidget {
     double t_final_s = 10.0;
     double dt_s = 0.01;
     linear::TimeResponseOptions::Method method = linear::TimeResponseOptions::Method::kExact;
+    /// kTable: a file of columns t, u (s, input unit), as `flexdyn-cli lsim --input-signal FILE`.
+    QString table_file;
+    /// >= 0: no input; the free response from x0 = amplitude Re(v) of this mode (0-based index
+    /// into the linear model's modes), i.e. Re(amplitude v e^(lambda t)).
+    int initial_mode = -1;
   };
   /// Computes the response on a worker; false (reason shown) if the setup is invalid.
   bool compute(const Setup& setup);
@@ -66,6 +71,8 @@ class TimeResponsePanel : public QWidget {
   QComboBox* kind_;
   QDoubleSpinBox *amplitude_, *frequency_, *t_final_, *dt_;
   QComboBox* method_;
+  QLineEdit* table_file_;
+  QDoubleSpinBox* mode_;
   QLineEdit* output_filter_;
   QListWidget* outputs_;
   QComboBox* run_;

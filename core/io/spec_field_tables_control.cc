@@ -7,6 +7,7 @@
 #include "core/io/spec_field_builders.h"
 #include "core/io/spec_field_parse.h"
 #include "core/io/spec_field_tables.h"
+#include "core/model/spec_edit.h"
 
 namespace flexdyn::io {
 namespace {
@@ -156,11 +157,12 @@ std::vector<FieldDescriptor> MakeControllerBlockFields() {
   std::vector<FieldDescriptor> fields;
   fields.push_back(Text("name", "Name", [](S& s, int i) -> std::string& { return Block(s, i).name; },
                         "block name, unique in its controller"));
-  FieldDescriptor type = Choice("type", "Type", control::BlockTypeNames(),
-                                [](const S& s, int i) { return static_cast<int>(Block(s, i).type); },
-                                [](S*, int, int) {}, "block type (fixed once created)");
-  type.set = nullptr;  // read-only: the keys of a block depend on its type
-  fields.push_back(type);
+  // The keys of a block depend on its type: a new type resets them to its defaults (name and
+  // inputs stay). The workbench applies it as a whole-spec edit so that undo restores them.
+  fields.push_back(Choice("type", "Type", control::BlockTypeNames(),
+                          [](const S& s, int i) { return static_cast<int>(Block(s, i).type); },
+                          [](S* s, int i, int k) { SetControllerBlockType(s, i, T(k)); },
+                          "block type; changing it resets the block's parameters to the type's defaults"));
 
   FieldDescriptor input = BlockText(
       "input", "Input", with_input,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <set>
+#include <stdexcept>
 
 namespace flexdyn {
 
@@ -113,6 +114,87 @@ int AddGeometryShape(ModelSpec* spec, int body) {
   shape.size = Eigen::Vector3d::Constant(0.2);
   b.geometry.push_back(shape);
   return io::GeometryIndex(*spec, body, static_cast<int>(b.geometry.size()) - 1);
+}
+
+int AddController(ModelSpec* spec, const std::string& name) {
+  control::ControllerSpec controller;
+  controller.name = name;
+  spec->controllers.push_back(controller);
+  return static_cast<int>(spec->controllers.size()) - 1;
+}
+
+std::string UniqueBlockName(const ModelSpec& spec, int controller, const std::string& base) {
+  const std::vector<control::BlockSpec>& blocks = spec.controllers.at(controller).blocks;
+  auto taken = [&](const std::string& name) {
+    return std::any_of(blocks.begin(), blocks.end(), [&](const control::BlockSpec& b) { return b.name == name; });
+  };
+  if (!taken(base)) return base;
+  for (int k = 2;; ++k) {
+    const std::string name = base + std::to_string(k);
+    if (!taken(name)) return name;
+  }
+}
+
+void ResetBlockParameters(control::BlockSpec* block, control::BlockType type) {
+  using control::BlockType;
+  control::BlockSpec fresh;  // the reader's defaults for every key
+  fresh.name = block->name;
+  fresh.loc = block->loc;
+  fresh.type = type;
+  if (type != BlockType::kConstant && type != BlockType::kFunction) fresh.inputs = block->inputs;
+  if (type != BlockType::kPlugin)
+    for (control::SignalRef& r : fresh.inputs) r.port.clear();
+  const Eigen::MatrixXd one = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  constexpr double kSamplePeriod = 0.1;  // s
+  switch (type) {
+    case BlockType::kConstant: fresh.value = Eigen::VectorXd::Zero(1); break;
+    case BlockType::kPid: fresh.pid.kp = 1.0; break;
+    case BlockType::kDiscretePid:
+      fresh.pid.kp = 1.0;
+      fresh.sample_period = kSamplePeriod;
+      break;
+    case BlockType::kDeadband: fresh.lower = fresh.upper = 0.0; break;
+    case BlockType::kTransferFunction:
+      fresh.numerator = {1.0};
+      fresh.denominator = {1.0, 1.0};
+      break;
+    case BlockType::kDiscreteTransferFunction:
+      fresh.numerator = {1.0};
+      fresh.denominator = {1.0, 0.0};
+      fresh.sample_period = kSamplePeriod;
+      break;
+    case BlockType::kStateSpace:
+      fresh.A = -one;
+      fresh.B = fresh.C = one;
+      break;
+    case BlockType::kDiscreteStateSpace:
+      fresh.A = Eigen::MatrixXd::Zero(1, 1);
+      fresh.B = fresh.C = one;
+      fresh.sample_period = kSamplePeriod;
+      break;
+    case BlockType::kPwm: fresh.sample_period = kSamplePeriod; break;
+    default: break;
+  }
+  *block = fresh;
+}
+
+int AddControllerBlock(ModelSpec* spec, int controller, control::BlockType type, const std::string& name) {
+  if (controller < 0 || controller >= static_cast<int>(spec->controllers.size()))
+    throw std::invalid_argument("AddControllerBlock: no controller " + std::to_string(controller) + " (the model has " +
+                                std::to_string(spec->controllers.size()) + ")");
+  control::BlockSpec block;
+  block.name = name;
+  ResetBlockParameters(&block, type);
+  std::vector<control::BlockSpec>& blocks = spec->controllers[controller].blocks;
+  blocks.push_back(block);
+  return io::ControllerBlockIndex(*spec, controller, static_cast<int>(blocks.size()) - 1);
+}
+
+void SetControllerBlockType(ModelSpec* spec, int flat_block_index, control::BlockType type) {
+  const auto [c, b] = io::ControllerBlockOf(*spec, flat_block_index);
+  if (c < 0)
+    throw std::invalid_argument("SetControllerBlockType: no controller block " + std::to_string(flat_block_index));
+  ResetBlockParameters(&spec->controllers[c].blocks[b], type);
 }
 
 std::vector<SpecItem> DependentItems(const ModelSpec& spec, const SpecItem& item) {

@@ -35,6 +35,34 @@ int AddWheel(ModelSpec* spec, const std::string& name, const std::string& body);
 /// mesh for finite-element bodies. Returns its kGeometry index.
 int AddGeometryShape(ModelSpec* spec, int body);
 
+/// Appends a controller with no blocks and no outputs (it compiles as is). Returns its index.
+int AddController(ModelSpec* spec, const std::string& name);
+
+/// `base` if controller `controller` has no block of that name, else base2, base3, ... (block
+/// names are unique per controller).
+std::string UniqueBlockName(const ModelSpec& spec, int controller, const std::string& base);
+
+/// Sets the type-specific parameters of `block` to the defaults of `type` (its name, inputs and
+/// location stay; the type is set). The defaults compile where a block can without its inputs:
+///   constant [0]; function 0; gain 1; sum signs from the inputs; pid / discrete_pid kp = 1;
+///   saturation, rate_limit: no limits; deadband [0, 0]; transfer_function 1/(s + 1);
+///   state_space A = -1, B = C = 1 (one input); discrete ones 1/z, A = 0, B = C = 1 at 0.1 s;
+///   pwm sampled at 0.1 s; on_off no hysteresis; plugin no library.
+/// Types that take an input and have none, and a plugin without a library, get the compiler's
+/// diagnostic ("... has no input", "library ...") until the user fills them in. Constant and
+/// function blocks take no input: their inputs are cleared. Non-plugin inputs lose their ports.
+void ResetBlockParameters(control::BlockSpec* block, control::BlockType type);
+
+/// Appends a block of `type` named `name` (see UniqueBlockName) with no inputs and the defaults
+/// of ResetBlockParameters to controller `controller` (index; std::invalid_argument if out of
+/// range). Returns its kControllerBlock (flat) index.
+int AddControllerBlock(ModelSpec* spec, int controller, control::BlockType type, const std::string& name);
+
+/// Changes the type of block `flat_block_index` (kControllerBlock numbering), keeping its name
+/// and inputs and resetting its parameters to the new type's defaults (ResetBlockParameters).
+/// std::invalid_argument if the index is out of range.
+void SetControllerBlockType(ModelSpec* spec, int flat_block_index, control::BlockType type);
+
 /// The items that refer to `item` and go with it when it is removed: a body's hinges and sensors,
 /// and (recursively) what refers to those sensors (wheels, loads, surfaces, thermal, relative_to).
 std::vector<io::SpecItem> DependentItems(const ModelSpec& spec, const io::SpecItem& item);

@@ -292,6 +292,44 @@ class WorkbenchAnalysisTest : public QObject {
     QVERIFY(gui.open(QIODevice::ReadOnly));
     QCOMPARE(QString::fromUtf8(gui.readAll()), cli);
 
+    // A tabulated input: the same as lsim --input-signal FILE.
+    QFile table(dir + "/input.txt");
+    QVERIFY(table.open(QIODevice::WriteOnly));
+    table.write("0 0\n1 0.5\n2 0.5\n3 -0.2\n5 0\n");
+    table.close();
+    setup.kind = flexdyn::linear::InputSignal::Kind::kTable;
+    setup.table_file = dir + "/input.txt";
+    QVERIFY2(panel->compute(setup), qPrintable(panel->statusLabel()->text()));
+    QVERIFY(QTest::qWaitFor([&] { return !panel->isBusy(); }, 30000));
+    QVERIFY(panel->exportCsv(dir + "/gui_table.csv", &error));
+    const QString cli_table = RunCli({"lsim", model, "--input", "1", "--input-signal", dir + "/input.txt",
+                                      "--t-final", "5", "--dt", "0.05"}, &code);
+    QCOMPARE(code, 0);
+    QFile gui_table(dir + "/gui_table.csv");
+    QVERIFY(gui_table.open(QIODevice::ReadOnly));
+    QCOMPARE(QString::fromUtf8(gui_table.readAll()), cli_table);
+
+    // The free response from a mode's shape is Re(v e^(lambda t)) (exact discretization).
+    const auto& modes = analysis->current()->modes;
+    int oscillatory = -1;
+    for (size_t m = 0; m < modes.size(); ++m)
+      if (modes[m].eigenvalue.imag() > 1.0) oscillatory = static_cast<int>(m);
+    QVERIFY(oscillatory >= 0);
+    setup = {};
+    setup.input = "1";
+    setup.initial_mode = oscillatory;
+    setup.amplitude = 1.0;
+    setup.t_final_s = 2.0;
+    setup.dt_s = 0.01;
+    QVERIFY2(panel->compute(setup), qPrintable(panel->statusLabel()->text()));
+    QVERIFY(QTest::qWaitFor([&] { return !panel->isBusy(); }, 30000));
+    const auto& r = *panel->response();
+    const int last = static_cast<int>(r.t_s.size()) - 1;
+    const Eigen::VectorXd expected =
+        (modes[oscillatory].eigenvector * std::exp(modes[oscillatory].eigenvalue * r.t_s[last])).real();
+    QVERIFY2((r.x.row(last).transpose() - expected).norm() <= 1e-8 * std::max(1.0, expected.norm()),
+             qPrintable(QString::number((r.x.row(last).transpose() - expected).norm())));
+
     const int run = w->runDocks()->runPanel()->startRun();
     QVERIFY(QTest::qWaitFor([&] { return !w->runDocks()->runs()->isRunning(run); }, 30000));
     QVERIFY(panel->setRunOverlay(run, "H_z"));

@@ -3,6 +3,7 @@
 // spin-box arrow as one undo step, delete with undo, and a diagnostic click selecting the
 // offending field. References: the model file's values (samples/dual_spin_damper.yaml), the
 // io::ParseQuantity message for the same text, and the undo stack's counts.
+#include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -38,6 +39,39 @@ class WorkbenchEditTest : public QObject {
   std::unique_ptr<MainWindow> OpenSample(const QString& name) { return t::OpenSampleWindow(name); }
 
   void ClickTreeItem(MainWindow* w, const QString& text) { QVERIFY(t::ClickTreeItem(w, text)); }
+
+  // Opens the model tree's context menu on the row `text` and triggers the action reached by
+  // the texts `path` (a submenu's title, then its action). False if a text is not found.
+  bool TriggerTreeMenu(MainWindow* w, const QString& text, const QStringList& path) {
+    QTreeWidget* tree = w->modelTree();
+    const auto items = tree->findItems(text, Qt::MatchExactly | Qt::MatchRecursive);
+    if (items.isEmpty()) return false;
+    tree->scrollToItem(items.front());
+    bool found = false;
+    QTimer::singleShot(0, [path, &found] {
+      (void)QTest::qWaitFor([] { return QApplication::activePopupWidget() != nullptr; }, 3000);
+      auto* top = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+      if (!top) return;
+      QMenu* menu = top;
+      for (int k = 0; k < path.size() && menu; ++k) {
+        QAction* hit = nullptr;
+        for (QAction* a : menu->actions())
+          if (a->text() == path[k]) hit = a;
+        if (!hit) break;
+        if (k + 1 < path.size()) {
+          menu = hit->menu();
+        } else {
+          hit->trigger();
+          found = true;
+        }
+      }
+      top->close();
+    });
+    const QPoint at = tree->visualItemRect(items.front()).center();
+    QContextMenuEvent event(QContextMenuEvent::Mouse, at, tree->viewport()->mapToGlobal(at));
+    QApplication::sendEvent(tree->viewport(), &event);
+    return found;
+  }
 
   QuantitySpinBox* Box(MainWindow* w, const std::string& key) {
     return qobject_cast<QuantitySpinBox*>(w->propertyForm()->editorFor(key));
@@ -230,6 +264,84 @@ class WorkbenchEditTest : public QObject {
     auto reopened = std::make_unique<MainWindow>(QString(), 0);
     QVERIFY(reopened->document()->load(path, &d));
     QCOMPARE(reopened->document()->spec().controllers[c].blocks[b].pid.kp, 4.25);
+  }
+
+  // Issue 10, controllers from the GUI: the tree's context menu adds a block of a chosen type
+  // to a controller, changes a block's type (also from the form's type box) and adds a
+  // controller; each is one undo step, and the result survives save and reopen.
+  void treeMenuAddsBlocksChangesTypesAddsControllers() {
+    auto w = OpenSample("three_axis_slew.yaml");
+    QVERIFY(w);
+    flexdyn::workbench::Document* doc = w->document();
+    QUndoStack* undo = doc->undoStack();
+    auto blocks = [&] { return doc->spec().controllers[0].blocks; };
+    auto tree_has = [&](const QString& text) {
+      return !w->modelTree()->findItems(text, Qt::MatchExactly | Qt::MatchRecursive).isEmpty();
+    };
+    const size_t n0 = blocks().size();
+    QVERIFY(TriggerTreeMenu(w.get(), "acs", {"Add block", "saturation"}));
+    QCOMPARE(blocks().size(), n0 + 1);
+    QCOMPARE(blocks().back().name, std::string("saturation"));
+    QCOMPARE(blocks().back().type, flexdyn::control::BlockType::kSaturation);
+    QVERIFY(tree_has("saturation"));
+    QCOMPARE(w->selectedItem().section, SpecSection::kControllerBlock);
+    QCOMPARE(w->selectedItem().index, flexdyn::io::ControllerBlockIndex(doc->spec(), 0, static_cast<int>(n0)));
+    QVERIFY(w->propertyForm()->editorFor("limits"));
+    QCOMPARE(undo->count(), 1);
+    QVERIFY(t::WaitCompiled(doc));
+    QVERIFY(doc->hasErrors());  // "saturation block 'saturation' has no input" until wired
+    undo->undo();
+    QCOMPARE(blocks().size(), n0);
+    QVERIFY(!tree_has("saturation"));
+    undo->redo();
+    QCOMPARE(blocks().size(), n0 + 1);
+    QVERIFY(tree_has("saturation"));
+
+    // The PID becomes a saturation from the menu: name and input stay; undo brings kp back.
+    QVERIFY(TriggerTreeMenu(w.get(), "pid", {"Change type", "saturation"}));
+    const size_t b = 4;  // acs.pid in the sample
+    QCOMPARE(blocks()[b].name, std::string("pid"));
+    QCOMPARE(blocks()[b].type, flexdyn::control::BlockType::kSaturation);
+    QCOMPARE(blocks()[b].inputs.front().name, std::string("error"));
+    QCOMPARE(undo->count(), 2);
+    QVERIFY(t::WaitCompiled(doc));
+    undo->undo();
+    QCOMPARE(blocks()[b].type, flexdyn::control::BlockType::kPid);
+    QCOMPARE(blocks()[b].pid.kp, 3.5);
+    // The same from the form's type box.
+    ClickTreeItem(w.get(), "pid");
+    auto* type = qobject_cast<QComboBox*>(w->propertyForm()->editorFor("type"));
+    QVERIFY(type);
+    QVERIFY(type->isEnabled());
+    const int k = type->findText("transfer_function");
+    QVERIFY(k >= 0);
+    type->setCurrentIndex(k);
+    emit type->activated(k);
+    QCOMPARE(blocks()[b].type, flexdyn::control::BlockType::kTransferFunction);
+    QCOMPARE(undo->count(), 2);  // replaced the undone change
+    QApplication::processEvents();  // the form rebuilds for the new type's keys
+    QVERIFY(w->propertyForm()->editorFor("denominator"));
+    undo->undo();
+    QCOMPARE(blocks()[b].type, flexdyn::control::BlockType::kPid);
+    QCOMPARE(blocks()[b].pid.kp, 3.5);
+
+    // A controller from the Controllers group.
+    QVERIFY(TriggerTreeMenu(w.get(), "Controllers", {"Add controller"}));
+    QCOMPARE(doc->spec().controllers.size(), size_t(2));
+    QCOMPARE(doc->spec().controllers[1].name, std::string("controller"));
+    QCOMPARE(w->selectedItem(), (SpecItem{SpecSection::kController, 1}));
+    QVERIFY(TriggerTreeMenu(w.get(), "controller", {"Add block", "constant"}));
+    QCOMPARE(doc->spec().controllers[1].blocks.size(), size_t(1));
+    QCOMPARE(undo->count(), 3);
+
+    // Save, reopen: equal.
+    const QString path = t::ScratchDir("controller-edit") + "/slew_controllers.yaml";
+    QVERIFY(w->files()->saveTo(path));
+    flexdyn::Diagnostics d;
+    auto reopened = std::make_unique<MainWindow>(QString(), 0);
+    QVERIFY(reopened->document()->load(path, &d));
+    QVERIFY2(!d.has_errors(), d.FormatAll().c_str());
+    QCOMPARE(flexdyn::io::FormatModelText(reopened->document()->spec()), flexdyn::io::FormatModelText(doc->spec()));
   }
 
   // The matrix editor of a modal matrix: one entry edited is one undo step.
