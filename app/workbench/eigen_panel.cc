@@ -1,5 +1,6 @@
 #include "app/workbench/eigen_panel.h"
 
+#include "app/workbench/mode_labels.h"
 #include "widgets/analysis/s_plane_plot.h"
 
 #include <QCheckBox>
@@ -14,6 +15,7 @@
 #include <QTableView>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 namespace flexdyn::workbench {
@@ -147,6 +149,15 @@ void EigenPanel::rebuild() {
   Eigen::VectorXcd poles(static_cast<Eigen::Index>(lm->modes.size()));
   for (size_t k = 0; k < lm->modes.size(); ++k) poles(static_cast<Eigen::Index>(k)) = lm->modes[k].eigenvalue;
   s_plane_->setPoles(poles);  // indices = mode indices
+  // Lightly damped oscillatory modes are labelled with what they belong to ("boom mode 2"); not
+  // those crowding the origin (below 1 % of the fastest).
+  double wn_max = 0.0;
+  for (const linear::Mode& mode : lm->modes) wn_max = std::max(wn_max, mode.wn_rad_s);
+  QStringList labels;
+  for (size_t k = 0; k < lm->modes.size(); ++k) labels << QString();
+  for (const ModeLabel& label : MakeModeLabels(lm->modes, lm->sys.state_names, 0.2, 0.01 * wn_max))
+    labels[label.mode] = label.text;
+  s_plane_->setPoleLabels(labels);
   s_plane_->fitView();
   for (size_t k = 0; k < lm->modes.size(); ++k) {
     const linear::Mode& mode = lm->modes[k];

@@ -9,6 +9,8 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "app/workbench/transfer_function_panel.h"
+#include "app/workbench/mode_labels.h"
+#include "core/linear/eigen_analysis.h"
 #include "widgets/analysis/bode_plot.h"
 #include "widgets/analysis/nichols_plot.h"
 #include "widgets/analysis/nyquist_plot.h"
@@ -69,6 +71,14 @@ void FrequencyPanel::refresh() {
     result.labels = labels;
     for (const linear::StateSpace& siso : systems)
       result.responses.push_back(linear::CalcFrequencyResponseAuto(siso, linear::FrequencyGridOptions{}));
+    // Resonances of the loop: lightly damped poles in the plotted range, labelled with the body
+    // or hinge whose state dominates their eigenvector.
+    const std::vector<double>& w = result.responses.front().w_rad_s;
+    const std::vector<linear::Mode> modes = linear::CalcModes(systems.front(), true);
+    for (const ModeLabel& label : MakeModeLabels(modes, systems.front().state_names)) {
+      if (w.empty() || label.wn_rad_s < w.front() || label.wn_rad_s > w.back()) continue;
+      result.resonances.emplace_back(label.wn_rad_s, label.text.toStdString());
+    }
     try {
       result.margins = linear::CalcMargins(systems.front());
     } catch (const std::exception& e) {
@@ -95,6 +105,9 @@ void FrequencyPanel::onFinished() {
     nichols_->addResponse(result_.responses[i], result_.labels[i]);
     nyquist_->addResponse(result_.responses[i], result_.labels[i]);
   }
+  QVector<QPair<double, QString>> peaks;
+  for (const auto& [wn, owner] : result_.resonances) peaks.append({wn, QString::fromStdString(owner)});
+  bode_->setPeakLabels(peaks);
   if (result_.margins) {
     bode_->setMargins(*result_.margins, 0);
     nichols_->setMargins(*result_.margins, 0);

@@ -33,6 +33,8 @@ struct FrequencyResult {
   std::vector<linear::FrequencyResponse> responses;
   std::vector<QString> labels;
   std::optional<linear::Margins> margins;  ///< of responses[0], if it could be computed
+  /// Lightly damped poles of responses[0] inside its frequency range: (wn, what they belong to).
+  std::vector<std::pair<double, std::string>> resonances;
   QString message;                          ///< why not (e.g. 1 + D = 0)
 };
 

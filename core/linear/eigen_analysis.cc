@@ -75,4 +75,29 @@ std::vector<ModeComponent> CalcModeShape(const Mode& mode,
   return comps;
 }
 
+std::string DescribeModeOwner(const Mode& mode, const std::vector<std::string>& state_names) {
+  if (mode.eigenvector.size() != static_cast<Eigen::Index>(state_names.size()) || state_names.empty())
+    return std::string();
+  Eigen::Index dominant = 0;
+  mode.eigenvector.cwiseAbs().maxCoeff(&dominant);
+  std::string name = state_names[static_cast<size_t>(dominant)];
+  auto strip_suffix = [](std::string* s, const std::string& suffix) {
+    if (s->size() > suffix.size() && s->compare(s->size() - suffix.size(), suffix.size(), suffix) == 0)
+      s->resize(s->size() - suffix.size());
+  };
+  strip_suffix(&name, "_dot");
+  // <kind>.<item>.<coordinate>
+  const size_t first = name.find('.');
+  const size_t second = first == std::string::npos ? std::string::npos : name.find('.', first + 1);
+  if (second == std::string::npos) return name;
+  const std::string kind = name.substr(0, first);
+  const std::string item = name.substr(first + 1, second - first - 1);
+  const std::string coordinate = name.substr(second + 1);
+  if (kind == "body" && coordinate.rfind("xi", 0) == 0) return item + " mode " + coordinate.substr(2);
+  if (kind == "hinge") return "hinge " + item + " " + coordinate;
+  if (kind == "wheel") return "wheel " + item;
+  if (kind == "control") return "controller " + item;
+  return name;
+}
+
 }  // namespace flexdyn::linear

@@ -46,4 +46,10 @@ std::vector<ModeComponent> CalcModeShape(const Mode& mode,
                                          const std::vector<std::string>& state_names,
                                          double relative_threshold = 0.0);
 
+/// What a mode belongs to, from its dominant state (the largest eigenvector entry), for plot
+/// labels: "boom mode 2" for body.boom.xi2 or xi2_dot, "hinge spin theta3" for
+/// hinge.spin.theta3(_dot), "wheel rw1", "controller acs"; otherwise the state name ("" if the
+/// mode has no eigenvector of state_names' size).
+std::string DescribeModeOwner(const Mode& mode, const std::vector<std::string>& state_names);
+
 }  // namespace flexdyn::linear

@@ -30,6 +30,7 @@
 #include "core/linear/root_locus.h"
 #include "widgets/analysis/bode_plot.h"
 #include "widgets/analysis/root_locus_widget.h"
+#include "widgets/analysis/s_plane_plot.h"
 #include <qwt_plot_curve.h>
 #include "app/workbench/transfer_function_panel.h"
 #include "core/io/state_space_file.h"
@@ -128,6 +129,11 @@ class WorkbenchAnalysisTest : public QObject {
     QCOMPARE(picked.count(), 1);
     QCOMPARE(picked.first().first().toInt(), last);
     QVERIFY(eigen->participation()->rowCount() > 0);
+    // The s-plane labels the boom's lightly damped modes with their body.
+    QVERIFY(eigen->sPlane()->poleLabelCount() >= 1);
+    bool boom = false;
+    for (int i = 0; i < eigen->sPlane()->poleLabelCount(); ++i) boom = boom || eigen->sPlane()->poleLabel(i).startsWith("boom mode");
+    QVERIFY(boom);
     eigen->filterEdit()->setText("body.boom.*");
     QVERIFY(eigen->proxy()->rowCount() > 0);
     QVERIFY(eigen->proxy()->rowCount() < eigen->tableModel()->rowCount());
@@ -241,6 +247,9 @@ class WorkbenchAnalysisTest : public QObject {
     const QJsonObject margins = QJsonDocument::fromJson(
         RunCli({"margins", model, "--type", "III", "--input", "1", "--output", "1"}).toUtf8()).object();
     QVERIFY(frequency->result().margins.has_value());
+    // The boom's bending resonance (~3.87 rad/s) is labelled with its body.
+    QVERIFY(frequency->bode()->peakLabelCount() >= 1);
+    QVERIFY2(frequency->bode()->peakLabel(0).contains("boom"), qPrintable(frequency->bode()->peakLabel(0)));
     QVERIFY(Near(frequency->result().margins->gain_margin_dB, margins["gain_margin_dB"].toDouble()));
     QVERIFY(Near(frequency->result().margins->phase_margin_deg, margins["phase_margin_deg"].toDouble()));
 

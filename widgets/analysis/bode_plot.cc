@@ -135,6 +135,7 @@ void BodePlot::clearMargins() {
 }
 
 void BodePlot::clear() {
+  peak_labels_.clear();
   entries_.clear();
   margins_.reset();
   rebuild();
@@ -191,6 +192,41 @@ void BodePlot::addItem(QwtPlot* plot, QwtPlotItem* item) {
   items_.append(item);
 }
 
+void BodePlot::setPeakLabels(const QVector<QPair<double, QString>>& w_rad_s_and_text) {
+  peak_labels_ = w_rad_s_and_text;
+  rebuild();
+}
+
+void BodePlot::drawPeakLabels() {
+  if (entries_.isEmpty()) return;
+  const linear::FrequencyResponse& r = entries_.front().response;
+  // Decluttered: a label within 0.25 decade of the last one drawn is left out, and successive
+  // labels alternate above and below the curve.
+  double last_drawn_w = 0.0;
+  bool above = true;
+  for (const auto& [w, text] : peak_labels_) {
+    if (last_drawn_w > 0.0 && std::abs(std::log10(w / last_drawn_w)) < 0.25) continue;
+    // The curve's magnitude at w (linear in log w between the samples around it).
+    const auto it = std::lower_bound(r.w_rad_s.begin(), r.w_rad_s.end(), w);
+    if (it == r.w_rad_s.begin() || it == r.w_rad_s.end()) continue;
+    const size_t i = static_cast<size_t>(it - r.w_rad_s.begin());
+    const double f = std::log(w / r.w_rad_s[i - 1]) / std::log(r.w_rad_s[i] / r.w_rad_s[i - 1]);
+    const double mag_dB = r.mag_dB[i - 1] + f * (r.mag_dB[i] - r.mag_dB[i - 1]);
+    auto* marker = new QwtPlotMarker(text);
+    marker->setValue(axisX(w), mag_dB);
+    QwtText label(text);
+    QFont font = label.font();
+    font.setPointSizeF(7.5);
+    label.setFont(font);
+    label.setColor(QColor(60, 60, 60));
+    marker->setLabel(label);
+    marker->setLabelAlignment((above ? Qt::AlignTop : Qt::AlignBottom) | Qt::AlignHCenter);
+    addItem(mag_plot_, marker);
+    last_drawn_w = w;
+    above = !above;
+  }
+}
+
 void BodePlot::rebuild() {
   clearItems();
   double x_min = HUGE_VAL, x_max = -HUGE_VAL, phase_min = HUGE_VAL, phase_max = -HUGE_VAL;
@@ -225,6 +261,7 @@ void BodePlot::rebuild() {
   addItem(mag_plot_, MakeReferenceLine(Qt::Horizontal, 0.0, kLevelColor));
   if (phase_min <= phase_max) drawCriticalPhaseLevels(phase_min, phase_max);
   drawMarginMarks();
+  drawPeakLabels();
 
   // Title: the caller's title and the margin summary under it.
   QString title = title_.toHtmlEscaped();

@@ -65,6 +65,12 @@ class BodePlot : public QWidget {
   /// The cursor readout at frequency-axis value x (nearest sample of each response).
   QString cursorReadout(double x) const;
 
+  /// Labels at frequencies of the magnitude curve of response 0, e.g. the body each resonance
+  /// belongs to ("boom mode 2"); drawn at the curve there. Kept until clear() or the next call.
+  void setPeakLabels(const QVector<QPair<double, QString>>& w_rad_s_and_text);
+  int peakLabelCount() const { return peak_labels_.size(); }
+  QString peakLabel(int index) const { return peak_labels_.value(index).second; }
+
   /// Both panels stacked on one page (PNG/SVG/PDF by extension, size in mm), via plot_export.h.
   bool exportFigure(const QString& path, QSizeF size_mm, int dpi, QString* error);
   /// The data of response `index` as flexdyn-cli freqresp writes it (freq_csv.h).
@@ -88,6 +94,7 @@ class BodePlot : public QWidget {
   void addItem(QwtPlot* plot, QwtPlotItem* item);
   void drawReadouts(int index);
   void drawMarginMarks();
+  void drawPeakLabels();
   void drawCriticalPhaseLevels(double phase_min_deg, double phase_max_deg);
   void linkFrequencyAxis(QwtPlot* from, QwtPlot* to);
   double axisX(double w_rad_s) const { return FrequencyAxisValue(w_rad_s, unit_); }
@@ -105,6 +112,7 @@ class BodePlot : public QWidget {
   QVector<FreqMarginMark> marks_;
   QString title_;
   FrequencyUnit unit_ = FrequencyUnit::kRadPerSecond;
+  QVector<QPair<double, QString>> peak_labels_;
   bool readouts_visible_ = true;
   bool linking_ = false;  ///< re-entrancy guard of the linked frequency axes
 };

@@ -133,7 +133,36 @@ SPlanePlot::SPlanePlot(QWidget* parent) : QwtPlot(parent) {
 
 SPlanePlot::~SPlanePlot() = default;
 
+void SPlanePlot::setPoleLabels(const QStringList& labels) {
+  for (QwtPlotMarker* m : pole_labels_) {
+    m->detach();
+    delete m;
+  }
+  pole_labels_.clear();
+  for (int i = 0; i < labels.size() && i < poles_.size(); ++i) {
+    if (labels[i].isEmpty()) continue;
+    auto* marker = new QwtPlotMarker();
+    marker->setValue(poles_(i).real(), poles_(i).imag());
+    QwtText text(labels[i]);
+    QFont font = text.font();
+    font.setPointSizeF(7.5);
+    text.setFont(font);
+    text.setColor(QColor(60, 60, 60));
+    marker->setLabel(text);
+    marker->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+    marker->setTitle(labels[i]);
+    marker->attach(this);
+    pole_labels_.append(marker);
+  }
+  replot();
+}
+
+QString SPlanePlot::poleLabel(int index) const {
+  return index >= 0 && index < pole_labels_.size() ? pole_labels_[index]->title().text() : QString();
+}
+
 void SPlanePlot::setPoles(const Eigen::VectorXcd& poles) {
+  if (!pole_labels_.isEmpty()) setPoleLabels({});
   poles_ = poles;
   pole_curve_->setSamples(ToPlotPoints(poles_));
   selected_ = -1;

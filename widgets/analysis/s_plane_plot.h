@@ -6,6 +6,8 @@
 // RootLocusPlot, for the root locus. It draws what it is given and computes nothing.
 
 #include <Eigen/Core>
+#include <QStringList>
+#include <QVector>
 #include <QPointF>
 #include <QRectF>
 #include <QVector>
@@ -16,6 +18,7 @@
 #include "widgets/analysis/pole_design_spec.h"
 
 class QwtPlotCurve;
+class QwtPlotMarker;
 class QwtPlotRescaler;
 class QwtPlotMagnifier;
 class QwtPlotPanner;
@@ -37,6 +40,13 @@ class SPlanePlot : public QwtPlot {
   void setZeros(const Eigen::VectorXcd& zeros);
   const Eigen::VectorXcd& poles() const { return poles_; }
   const Eigen::VectorXcd& zeros() const { return zeros_; }
+
+  /// Text next to each pole (index-aligned with poles(); empty strings draw nothing), e.g. the
+  /// body a mode belongs to. setPoles() clears them.
+  void setPoleLabels(const QStringList& labels);
+  /// The labels drawn (non-empty ones, in pole order).
+  int poleLabelCount() const { return pole_labels_.size(); }
+  QString poleLabel(int index) const;
 
   /// Highlights pole `index` (0-based into poles(); -1 = none). Emits nothing.
   void setSelected(int index);
@@ -77,6 +87,7 @@ class SPlanePlot : public QwtPlot {
   void applyView(const QRectF& rect);
 
   Eigen::VectorXcd poles_, zeros_;
+  QVector<QwtPlotMarker*> pole_labels_;
   int selected_ = -1;
   bool user_view_ = false;  // the user zoomed or panned: data updates keep the view
   QRectF fit_rect_;

@@ -73,3 +73,27 @@ TEST(Modes, DerivedQuantitiesAndEigenvectors) {
 
 }  // namespace
 }  // namespace flexdyn::linear
+
+namespace flexdyn::linear {
+namespace {
+
+TEST(DescribeModeOwnerTest, NamesTheBodyOrHingeOfTheDominantState) {
+  Mode mode;
+  mode.eigenvector = Eigen::VectorXcd::Zero(4);
+  const std::vector<std::string> names = {"hinge.spin.theta3", "body.boom.xi2", "body.boom.xi2_dot",
+                                          "control.acs.pid.x[0]"};
+  mode.eigenvector(2) = {0.3, 0.9};  // largest: the rate of boom mode 2
+  mode.eigenvector(1) = 0.5;
+  EXPECT_EQ(DescribeModeOwner(mode, names), "boom mode 2");
+  mode.eigenvector.setZero();
+  mode.eigenvector(0) = 1.0;
+  EXPECT_EQ(DescribeModeOwner(mode, names), "hinge spin theta3");
+  mode.eigenvector.setZero();
+  mode.eigenvector(3) = -1.0;
+  EXPECT_EQ(DescribeModeOwner(mode, names), "controller acs");
+  EXPECT_EQ(DescribeModeOwner(mode, {"x1", "x2", "x3", "x4"}), "x4");
+  EXPECT_EQ(DescribeModeOwner(mode, {"x1"}), "");  // no eigenvector of that size
+}
+
+}  // namespace
+}  // namespace flexdyn::linear
