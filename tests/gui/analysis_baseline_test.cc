@@ -1,4 +1,5 @@
-// Rendered analysis plots against committed baseline images (tests/gui/baselines/*.png): each
+// Rendered plots of the workbench's panels (analysis plots, monitors, channels, time response)
+// against committed baseline images (tests/gui/baselines/*.png): each
 // plot is exported headless at a fixed size and resolution from a fixed loop and compared with
 // a structural-similarity error (1 - mean SSIM over 8x8 windows of the grey image, as image
 // tests of viewers such as F3D do) that must stay <= 0.04. A missing baseline is written and the
@@ -14,12 +15,18 @@
 #include "core/linear/frequency_response.h"
 #include "core/linear/margins.h"
 #include "core/linear/root_locus.h"
+#include "core/linear/time_response.h"
 #include "widgets/analysis/bode_plot.h"
 #include "widgets/analysis/nichols_plot.h"
 #include "widgets/analysis/nyquist_plot.h"
 #include "widgets/analysis/root_locus_plot.h"
 #include "widgets/analysis/s_plane_plot.h"
+#include "widgets/channel_browser.h"
+#include "widgets/monitor_panel.h"
+#include "widgets/monitor_plot.h"
 #include "widgets/plot_export.h"
+#include "widgets/run_series_set.h"
+#include "widgets/time_history_plot.h"
 
 namespace {
 
@@ -28,6 +35,20 @@ using flexdyn::linear::StateSpace;
 // A rigid body with two lightly damped bending modes under PD attitude control, written as
 // L(s) = k (s + 0.5) / s^2 * (w1^2 / (s^2 + 2 z w1 s + w1^2)) ... in state space (controllable
 // canonical form of the product), a loop with finite margins.
+// A fixed run history: the monitor columns of a slowly drifting spinning body and one hinge angle.
+std::shared_ptr<flexdyn::integration::TimeHistory> TestHistory() {
+  auto history = std::make_shared<flexdyn::integration::TimeHistory>(std::vector<std::string>{
+      "t", "hinge.h1.theta1", "H_x", "H_y", "H_z", "L_x", "L_y", "L_z", "energy", "closure_error"});
+  Eigen::VectorXd row(10);
+  for (int i = 0; i <= 400; ++i) {
+    const double t = 0.05 * i;
+    row << t, 0.3 * std::sin(0.8 * t), 10.0 + 1e-7 * t, 2.0 * std::cos(0.1 * t), 2.0 * std::sin(0.1 * t),
+        0.0, 0.0, 0.0, 50.0 * (1.0 + 2e-9 * t * t), 0.0;
+    history->AppendRow(row);
+  }
+  return history;
+}
+
 StateSpace TestLoop() {
   // Denominator s^2 (s^2 + 0.04 s + 4) (s^2 + 0.1 s + 25), numerator 100 * 0.3 (s + 0.5).
   const Eigen::VectorXd den = [] {
@@ -174,6 +195,48 @@ class AnalysisBaselineTest : public QObject {
     QString error;
     QVERIFY2(flexdyn::widgets::ExportPlot(&plot, scratch("s_plane"), kSize_mm, kDpi, &error), qPrintable(error));
     compareWithBaseline(scratch("s_plane"), "s_plane");
+  }
+
+  void monitors() {
+    flexdyn::widgets::RunSeriesSet runs;
+    runs.addRun(1, "run", TestHistory());
+    runs.setRunLive(1, false);
+    flexdyn::widgets::MonitorPanel panel(&runs);
+    panel.resize(700, 1200);
+    QString error;
+    QVERIFY2(panel.exportPlots(scratch("monitors"), QSizeF(120.0, 180.0), kDpi, &error), qPrintable(error));
+    compareWithBaseline(scratch("monitors"), "monitors");
+  }
+
+  void channels() {
+    flexdyn::widgets::RunSeriesSet runs;
+    runs.addRun(1, "run", TestHistory());
+    runs.setRunLive(1, false);
+    flexdyn::widgets::ChannelBrowser browser(&runs);
+    browser.resize(800, 600);
+    browser.setChannelChecked("hinge.h1.theta1", true);
+    QString error;
+    QVERIFY2(flexdyn::widgets::ExportPlot(browser.plot(), scratch("channels"), kSize_mm, kDpi, &error), qPrintable(error));
+    compareWithBaseline(scratch("channels"), "channels");
+  }
+
+  void timeResponse() {
+    flexdyn::linear::TimeResponseOptions options;
+    options.t_final_s = 20.0;
+    options.dt_s = 0.05;
+    const flexdyn::linear::StateSpace closed = flexdyn::linear::MakeClosedLoop(loop_, 0.05);
+    const flexdyn::linear::TimeResponse r =
+        flexdyn::linear::CalcTimeResponse(closed, {0}, flexdyn::linear::InputSignal{}, options);
+    flexdyn::widgets::TimeHistoryPlot plot;
+    plot.resize(800, 500);
+    plot.setAxisLabels("Time t [s]", "Output y [-]");
+    QVector<double> t(r.t_s.begin(), r.t_s.end());
+    flexdyn::widgets::PlotSeries y{"y1 (linear, step)", {}, false};
+    for (int k = 0; k < r.y.rows(); ++k) y.values << r.y(k, 0);
+    plot.setSeries(t, {y});
+    QString error;
+    QVERIFY2(flexdyn::widgets::ExportPlot(&plot, scratch("time_response"), kSize_mm, kDpi, &error), qPrintable(error));
+    compareWithBaseline(scratch("time_response"), "time_response");
   }
 
   void rootLocus() {
