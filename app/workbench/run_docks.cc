@@ -18,6 +18,10 @@ RunDocks::RunDocks(Document* document, QMainWindow* window)
   run_panel_ = new RunPanel(document_, &runs_);
   runs_dock_ = addDock(tr("Runs"), QStringLiteral("runsDock"), run_panel_, Qt::BottomDockWidgetArea);
   series_ = new widgets::RunSeriesSet(this);
+  // 10 plot updates a second while a run goes (the range is 10-30): each update copies
+  // the new rows under the history's lock and repaints the plots; at 20 Hz this slowed the run
+  // itself by ~6 % on 2 cores, at 10 Hz by less (docs/performance.md).
+  series_->setPollInterval_ms(100);
   monitors_ = new widgets::MonitorPanel(series_);
   channels_ = new widgets::ChannelBrowser(series_);
   QDockWidget* monitors = addDock(tr("Monitors"), QStringLiteral("monitorsDock"), monitors_,
