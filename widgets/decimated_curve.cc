@@ -102,6 +102,12 @@ void DecimatedCurve::drawSeries(QPainter* painter, const QwtScaleMap& x_map,
   points = QwtClipper::clipPolygonF(clip, points);
   painter->setPen(pen());
   painter->setBrush(Qt::NoBrush);
+  // A dense envelope (the line travels more than 8 pixels up and down per pixel column) is drawn
+  // aliased: antialiased stroking of tall strokes in every column is what made a 4 x 1M-row
+  // repaint cost 16 ms (docs/performance.md), and on such an envelope the two look the same.
+  double travel_px = 0.0;
+  for (int k = 1; k < points.size(); ++k) travel_px += std::abs(points[k].y() - points[k - 1].y());
+  if (travel_px > 8.0 * num_columns) painter->setRenderHint(QPainter::Antialiasing, false);
   QwtPainter::drawPolyline(painter, points);
 }
 

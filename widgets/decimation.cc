@@ -42,22 +42,53 @@ struct GroupScan {
     for (int j = from; j < to; ++j)
       if (Drawable(y[j], positive_only)) Add(y, j);
   }
-  void Merge(const double* y, const MinMaxBlocks::Block& b) {
+  void Merge(const MinMaxBlocks::Block& b) {
     if (b.first < 0) return;
     if (first < 0) {
       *this = GroupScan{};
       first = b.first;
       lowest = b.lowest;
       highest = b.highest;
-      y_low = y[b.lowest];
-      y_high = y[b.highest];
+      y_low = b.y_low;
+      y_high = b.y_high;
     } else {
-      if (y[b.lowest] < y_low) y_low = y[lowest = b.lowest];
-      if (y[b.highest] > y_high) y_high = y[highest = b.highest];
+      if (b.y_low < y_low) {
+        lowest = b.lowest;
+        y_low = b.y_low;
+      }
+      if (b.y_high > y_high) {
+        highest = b.highest;
+        y_high = b.y_high;
+      }
     }
     last = b.last;
   }
 };
+
+// First index in (i, end) whose sample lies right of the pixel column of x[i] (or end), searched
+// outwards from `guess`. Probing near a good guess touches one or two cache lines per column; a
+// search from i would miss the cache on every probe of a long history.
+template <typename InColumn>
+int ColumnEnd(const double* x, int i, int end, int guess, const InColumn& in_column) {
+  guess = std::clamp(guess, i + 1, end);
+  int lo, hi;  // in_column(x[lo]); hi == end or !in_column(x[hi])
+  if (guess == end || !in_column(x[guess])) {
+    hi = guess;
+    for (int step = 1;; step *= 2) {
+      lo = std::max(i, hi - step);
+      if (lo == i || in_column(x[lo])) break;
+      hi = lo;
+    }
+  } else {
+    lo = guess;
+    for (int step = 1;; step *= 2) {
+      hi = std::min(end, lo + step);
+      if (hi == end || !in_column(x[hi])) break;
+      lo = hi;
+    }
+  }
+  return static_cast<int>(std::partition_point(x + lo + 1, x + hi, in_column) - x);
+}
 
 }  // namespace
 
@@ -71,7 +102,7 @@ void MinMaxBlocks::Update(const double* y, int n, bool positive_only) {
   for (int b = static_cast<int>(blocks_.size()); b < full; ++b) {
     GroupScan scan;
     scan.Scan(y, b * kSamples, (b + 1) * kSamples, positive_only);
-    blocks_.push_back({scan.first, scan.last, scan.lowest, scan.highest});
+    blocks_.push_back({scan.first, scan.last, scan.lowest, scan.highest, scan.y_low, scan.y_high});
   }
 }
 
@@ -107,23 +138,21 @@ void DecimateSortedMinMax(const double* x, const double* y, int n, double x_lo, 
   int i = begin;
   while (i < end) {
     const int column = PixelColumnOf(x[i], x_lo, x_hi, num_columns);
-    // Galloping search from i: the probes stay near the samples just read (a binary search
-    // over all remaining samples would miss the cache on every probe of every column).
     auto in_column = [&](double xi) { return PixelColumnOf(xi, x_lo, x_hi, num_columns) <= column; };
-    int step = 1, lo = i + 1;
-    while (lo + step < end && in_column(x[lo + step - 1])) {
-      lo += step;
-      step *= 2;
-    }
-    const int stop = static_cast<int>(
-        std::partition_point(x + lo, x + std::min(end, lo + step), in_column) - x);
+    // Guess the column's end as if the samples were evenly spaced (an output step is).
+    const double x_right = x_lo + (column + 1) * ((x_hi - x_lo) / num_columns);
+    const double span = x[end - 1] - x[i];
+    double guess = end;
+    if (span > 0.0) guess = i + (x_right - x[i]) / span * (end - 1 - i);
+    guess = std::clamp(guess, static_cast<double>(i + 1), static_cast<double>(end));
+    const int stop = ColumnEnd(x, i, end, static_cast<int>(guess), in_column);
     GroupScan scan;
     int j = i;
     const int head_end = std::min(stop, (i + kB - 1) / kB * kB);
     scan.Scan(y, j, head_end, positive_only);
     j = head_end;
     while (j + kB <= stop && j / kB < num_blocks) {
-      scan.Merge(y, blocks->blocks()[static_cast<size_t>(j / kB)]);
+      scan.Merge(blocks->blocks()[static_cast<size_t>(j / kB)]);
       j += kB;
     }
     scan.Scan(y, j, stop, positive_only);

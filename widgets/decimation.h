@@ -21,6 +21,7 @@ class MinMaxBlocks {
   static constexpr int kSamples = 64;
   struct Block {
     int first = -1, last = -1, lowest = -1, highest = -1;  ///< -1: no drawable sample
+    double y_low = 0.0, y_high = 0.0;  ///< y[lowest], y[highest]: merging reads no samples
   };
   /// Summarizes the full blocks of y[0, n) not yet summarized. y must only have grown since the
   /// last call (earlier samples unchanged); a different `positive_only` starts over.

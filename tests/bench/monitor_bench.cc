@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <benchmark/benchmark.h>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 
 #include <qwt_plot_canvas.h>
@@ -47,6 +48,9 @@ void BM_Repaint(benchmark::State& state) {
     canvas->invalidateBackingStore();  // else the repaint only copies the cached pixmap
     canvas->repaint();                 // synchronous paint of every curve
   }
+  // FLEXDYN_BENCH_GRAB=DIR: keep a picture of what was timed, to look at.
+  if (const char* dir = std::getenv("FLEXDYN_BENCH_GRAB"))
+    plot.grab().save(QString::fromLocal8Bit(dir) + QStringLiteral("/repaint_%1_%2.png").arg(rows).arg(decimated));
   state.counters["canvas_px"] = plot.canvas()->width();
   state.counters["samples"] = 4.0 * rows;
 }

@@ -103,11 +103,17 @@ void MonitorPanelTest::decimatedEnvelopeEqualsBruteForce() {
     x[i] = t;
     y[i] = (i % 9973 == 0) ? std::nan("") : v;  // a few gaps
   }
-  for (const bool positive_only : {false, true}) {
+  for (int k = n / 2; k < n / 2 + 5000; ++k) x[k] += 0.5;  // a gap of empty columns, a jump
+  for (int k = n / 2 + 5000; k < n; ++k) x[k] += 1.0;
+  for (const bool positive_only : {false, true})
+  for (const bool with_blocks : {false, true}) {  // the block summaries give the same samples
     const double x_lo = x[n / 5] + 1e-4, x_hi = x[4 * n / 5];
     const int columns = 731;
     std::vector<int> kept;
-    DecimateSortedMinMax(x.data(), y.data(), n, x_lo, x_hi, columns, positive_only, &kept);
+    MinMaxBlocks blocks;
+    blocks.Update(y.data(), n, positive_only);
+    DecimateSortedMinMax(x.data(), y.data(), n, x_lo, x_hi, columns, positive_only, &kept,
+                         with_blocks ? &blocks : nullptr);
     QVERIFY(kept.size() < 4 * columns + 2);
     QVERIFY(std::is_sorted(kept.begin(), kept.end()));
     std::vector<double> raw_min(columns, HUGE_VAL), raw_max(columns, -HUGE_VAL);

@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QToolButton>
 #include <QVTKOpenGLNativeWidget.h>
@@ -21,6 +22,7 @@
 #include "core/dynamics/system_pose.h"
 #include "core/integration/simulator.h"
 #include "core/io/model_file.h"
+#include "widgets/view3d/frame_export.h"
 #include "widgets/view3d/mode_animator.h"
 #include "widgets/view3d/playback_bar.h"
 #include "widgets/view3d/run_player.h"
@@ -277,8 +279,31 @@ void View3dTest::screenshotIsWrittenAndNotBlank() {
   QString error;
   panel.setRun(s.model, s.spec, history);
   const QString frames = Scratch("frames");
+  QSignalSpy mp4(&panel, &View3dPanel::mp4Finished);
   QCOMPARE(panel.exportFrames(frames, options, &error), 5);
   QVERIFY(QFileInfo::exists(frames + "/frame_00004.png"));
+
+  // The MP4 (ffmpeg is in app/scripts/debian-packages.txt): 5 frames at 4 fps, read back by ffprobe.
+  if (view3d::FindFfmpeg().isEmpty()) QSKIP("ffmpeg not on PATH: MP4 export not checked");
+  QVERIFY(mp4.wait(60000));
+  QVERIFY2(mp4.at(0).at(0).toBool(), qPrintable(mp4.at(0).at(1).toString()));
+  const QString mp4_path = frames + "/playback.mp4";
+  QCOMPARE(mp4.at(0).at(1).toString(), mp4_path);
+  QProcess probe;
+  probe.start(QStandardPaths::findExecutable("ffprobe"),
+              {"-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+               "stream=nb_read_frames,codec_name,width,height,avg_frame_rate", "-of", "csv=p=0", mp4_path});
+  QVERIFY(probe.waitForFinished(60000));
+  const QStringList fields = QString::fromLatin1(probe.readAllStandardOutput()).trimmed().split(',');
+  QCOMPARE(fields.size(), 5);  // codec, width, height, rate, frames
+  QCOMPARE(fields[0], QStringLiteral("h264"));
+  QCOMPARE(fields[1].toInt() % 2, 0);
+  QCOMPARE(fields[2].toInt() % 2, 0);
+  const QImage first(frames + "/frame_00000.png");  // padded to even sizes, never scaled
+  QCOMPARE(fields[1].toInt(), (first.width() + 1) / 2 * 2);
+  QCOMPARE(fields[2].toInt(), (first.height() + 1) / 2 * 2);
+  QCOMPARE(fields[3], QStringLiteral("4/1"));
+  QCOMPARE(fields[4].toInt(), 5);
 }
 
 void View3dTest::playbackBarPlaysAndScrubs() {

@@ -93,10 +93,13 @@ int View3dPanel::exportFrames(const QString& dir, const FrameExportOptions& opti
   if (QProcess* ffmpeg = StartMp4Encoding(dir, options.frames_per_second, dir + "/playback.mp4", this)) {
     view_->setStatusText(tr("encoding %1/playback.mp4 ...").arg(dir));
     connect(ffmpeg, qOverload<int, QProcess::ExitStatus>(&QProcess::finished), this,
-            [this, ffmpeg, dir](int code, QProcess::ExitStatus) {
-              view_->setStatusText(code == 0 ? tr("wrote %1/playback.mp4").arg(dir)
-                                             : tr("ffmpeg failed: %1").arg(QString::fromLocal8Bit(ffmpeg->readAllStandardError())));
+            [this, ffmpeg, dir](int code, QProcess::ExitStatus status) {
+              const bool ok = status == QProcess::NormalExit && code == 0;
+              const QString message = ok ? dir + QStringLiteral("/playback.mp4")
+                                         : QString::fromLocal8Bit(ffmpeg->readAllStandardError());
+              view_->setStatusText(ok ? tr("wrote %1").arg(message) : tr("ffmpeg failed: %1").arg(message));
               ffmpeg->deleteLater();
+              emit mp4Finished(ok, message);
             });
   }
   return frames;

@@ -56,6 +56,8 @@ class View3dPanel : public QWidget {
 
  signals:
   void timeChanged(double t_s);
+  /// The MP4 encoding started by exportFrames() ended: `ok`, and the file or ffmpeg's message.
+  void mp4Finished(bool ok, const QString& path_or_error);
 
  private:
   void setScene(const Model& model, const ModelSpec& spec);
