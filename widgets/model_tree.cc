@@ -21,7 +21,7 @@ const Group kGroups[] = {
     {io::SpecSection::kSensor, "Sensors"},      {io::SpecSection::kWheel, "Wheels"},
     {io::SpecSection::kLoad, "Loads"},          {io::SpecSection::kController, "Controllers"},
     {io::SpecSection::kSurface, "Surfaces"},     {io::SpecSection::kGeometry, "Geometry"},
-    {io::SpecSection::kThermal, "Thermal"},
+    {io::SpecSection::kThermal, "Thermal"},     {io::SpecSection::kForceElement, "Force elements"},
 };
 
 }  // namespace
@@ -94,6 +94,12 @@ void ModelTree::setSpec(const ModelSpec& spec) {
       }
       if (g.section == io::SpecSection::kController)
         details = QString("%1 blocks").arg(spec.controllers[i].blocks.size());
+      if (g.section == io::SpecSection::kForceElement) {
+        const ForceElementSpec& f = spec.force_elements[i];
+        details = QString::fromStdString(
+            std::string(f.type == ForceElementSpec::Type::kBushing ? "bushing " : "spring ") +
+            f.from.body + " - " + f.to.body);
+      }
       QTreeWidgetItem* row = add_item(group, text, details, g.section, i);
       // A controller's blocks under it (kControllerBlock, numbered over all controllers).
       if (g.section == io::SpecSection::kController) {

@@ -2,11 +2,15 @@
 // (states, or the flexible bodies' FE nodes), as CSV.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <memory>
+#include <sstream>
 
 #include "app/cli/commands.h"
 #include "app/cli/linear_common.h"
+#include "core/io/atomic_file.h"
+#include "core/io/modes_csv.h"
 #include "core/linear/eigen_analysis.h"
 #include "core/linear/mode_deformation.h"
 
@@ -24,8 +28,7 @@ void WriteModeDeformations(const Common& c, const std::shared_ptr<const Model>& 
                            const lin::StateSpace& sys, const std::vector<lin::Mode>& modes,
                            const std::string& path) {
   if (c.model.empty() || !model) throw CommandError("--deformations needs a MODEL (it maps xi onto bodies)");
-  std::ofstream f(path);
-  if (!f) throw CommandError("cannot write '" + path + "'");
+  std::ostringstream f;  // written atomically below (core/io/atomic_file.h)
   static const char* kComponents[6] = {"x", "y", "z", "rx", "ry", "rz"};
   f << "mode,body,node,x_m,y_m,z_m,component,re,im\n";
   for (size_t k = 0; k < modes.size(); ++k) {
@@ -44,6 +47,8 @@ void WriteModeDeformations(const Common& c, const std::shared_ptr<const Model>& 
       }
     }
   }
+  std::string error;
+  if (!io::WriteFileAtomically(path, f.str(), &error)) throw CommandError(error);
 }
 
 }  // namespace
@@ -52,7 +57,7 @@ void RegisterEigCommand(CLI::App& app, int* exit_code) {
   auto c = std::make_shared<Common>();
   auto vectors_file = std::make_shared<std::string>();
   auto deformations_file = std::make_shared<std::string>();
-  CLI::App* cmd = app.add_subcommand("eig", "Eigenvalues: CSV re,im,wn_rad_s,freq_Hz,zeta");
+  CLI::App* cmd = app.add_subcommand("eig", "Eigenvalues: CSV re,im,wn_rad_s,freq_Hz,zeta,tau_s");
   AddSourceOptions(cmd, c.get());
   cmd->add_option("--vectors", *vectors_file,
                   "also write mode shapes (CSV mode,state,re,im,magnitude,phase_deg)");
@@ -66,15 +71,9 @@ void RegisterEigCommand(CLI::App& app, int* exit_code) {
       const bool with_vectors = !vectors_file->empty() || !deformations_file->empty();
       const std::vector<lin::Mode> modes = lin::CalcModes(sys, with_vectors);
       if (!deformations_file->empty()) WriteModeDeformations(*c, model, sys, modes, *deformations_file);
-      std::string text = "re,im,wn_rad_s,freq_Hz,zeta\n";
-      for (const lin::Mode& m : modes) {
-        text += Num(m.eigenvalue.real()) + "," + Num(m.eigenvalue.imag()) + "," + Num(m.wn_rad_s) + "," +
-                Num(m.freq_Hz) + "," + Num(m.zeta) + "\n";
-      }
-      Emit(*c, text);
+      Emit(*c, io::ModesCsv(modes));
       if (!vectors_file->empty()) {
-        std::ofstream f(*vectors_file);
-        if (!f) throw CommandError("cannot write '" + *vectors_file + "'");
+        std::ostringstream f;  // written atomically below (core/io/atomic_file.h)
         f << "mode,state,re,im,magnitude,phase_deg\n";
         for (size_t k = 0; k < modes.size(); ++k) {
           for (const lin::ModeComponent& mc : lin::CalcModeShape(modes[k], sys.state_names)) {
@@ -82,6 +81,8 @@ void RegisterEigCommand(CLI::App& app, int* exit_code) {
               << "," << Num(mc.magnitude) << "," << Num(mc.phase_deg) << "\n";
           }
         }
+        std::string error;
+        if (!io::WriteFileAtomically(*vectors_file, f.str(), &error)) throw CommandError(error);
       }
     });
   });

@@ -6,6 +6,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/linear_common.h"
+#include "app/cli/option_values.h"
 #include "core/linear/frequency_response.h"
 
 namespace flexdyn::cli {
@@ -22,8 +23,10 @@ void RegisterFreqrespCommand(CLI::App& app, int* exit_code) {
   AddSourceOptions(cmd, c.get());
   AddChannelOptions(cmd, c.get());
   cmd->add_option("--w", *w_file, "frequencies (rad/s), one per line");
-  cmd->add_option("--wmin", *wmin, "lowest frequency, rad/s (default: automatic)");
-  cmd->add_option("--wmax", *wmax, "highest frequency, rad/s (default: automatic)");
+  cmd->add_option("--wmin", *wmin, "lowest frequency, rad/s (default: automatic)")
+      ->transform(QuantityValue(io::kAngularRate, NotNegative("automatic")));
+  cmd->add_option("--wmax", *wmax, "highest frequency, rad/s (default: automatic)")
+      ->transform(QuantityValue(io::kAngularRate, NotNegative("automatic")));
   cmd->add_option("--points", *points, "exactly this many log-spaced points from --wmin to --wmax");
   cmd->callback([c, w_file, wmin, wmax, points, exit_code]() {
     Run("freqresp", exit_code, [&]() {

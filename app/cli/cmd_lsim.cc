@@ -2,14 +2,96 @@
 // sine or tabulated inputs, CSV t_s,<inputs>,<outputs>.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
 #include "app/cli/commands.h"
 #include "app/cli/linear_common.h"
+#include "app/cli/option_values.h"
+#include "core/integration/simulator.h"
 #include "core/linear/time_response.h"
 #include "core/linear/transfer_function.h"
 
 namespace flexdyn::cli {
 
 namespace lin = flexdyn::linear;
+
+namespace {
+
+// --x0 FILE (docs/linear-analysis.md "lsim"): the initial perturbation of the linear state, either
+// a plain list of n numbers (whitespace or commas, on one line or several; '#' comments), or a
+// CSV header of state names and one row of values (states not named start at 0; t/t_s ignored).
+Eigen::VectorXd ReadInitialPerturbation(const std::string& path, const std::vector<std::string>& state_names) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw CommandError("--x0: cannot open '" + path + "'");
+  const int n = static_cast<int>(state_names.size());
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(f, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    if (line.find_first_not_of(" \t,") != std::string::npos) lines.push_back(line);
+  }
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::string cell;
+    for (char ch : line + ",") {
+      if (ch == ',' || ch == ' ' || ch == '\t') {
+        if (!cell.empty()) cells.push_back(cell);
+        cell.clear();
+      } else {
+        cell += ch;
+      }
+    }
+    return cells;
+  };
+  auto number = [&path](const std::string& text, int line) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !std::isfinite(v))
+      throw CommandError("--x0 '" + path + "': '" + text + "' on data line " + std::to_string(line) + " is not a finite number");
+    return v;
+  };
+  if (lines.empty()) throw CommandError("--x0 '" + path + "' holds no values");
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(n);
+  const std::vector<std::string> first = split(lines[0]);
+  char* end = nullptr;
+  std::strtod(first[0].c_str(), &end);
+  const bool named = end == first[0].c_str() || *end != '\0';
+  if (!named) {
+    std::vector<double> values;
+    for (size_t l = 0; l < lines.size(); ++l)
+      for (const std::string& cell : split(lines[l])) values.push_back(number(cell, static_cast<int>(l) + 1));
+    if (static_cast<int>(values.size()) != n) {
+      std::string names;
+      for (int i = 0; i < n; ++i) names += (i ? ", " : "") + state_names[static_cast<size_t>(i)];
+      throw CommandError("--x0 '" + path + "' has " + std::to_string(values.size()) + " numbers; the linear system has " +
+                         std::to_string(n) + " states (" + names + ")");
+    }
+    for (int i = 0; i < n; ++i) x0(i) = values[static_cast<size_t>(i)];
+    return x0;
+  }
+  if (lines.size() != 2) {
+    throw CommandError("--x0 '" + path + "': a header of state names needs exactly one row of values (found " +
+                       std::to_string(lines.size() - 1) + ")");
+  }
+  const std::vector<std::string> values = split(lines[1]);
+  if (values.size() != first.size()) {
+    throw CommandError("--x0 '" + path + "': the header has " + std::to_string(first.size()) + " names, the row " +
+                       std::to_string(values.size()) + " values");
+  }
+  for (size_t k = 0; k < first.size(); ++k) {
+    if (first[k] == "t" || first[k] == "t_s") continue;
+    const auto it = std::find(state_names.begin(), state_names.end(), first[k]);
+    if (it == state_names.end()) throw CommandError("--x0 '" + path + "': '" + first[k] + "' is not a state of the linear system");
+    x0(it - state_names.begin()) = number(values[k], 1);
+  }
+  return x0;
+}
+
+}  // namespace
 
 void RegisterLsimCommand(CLI::App& app, int* exit_code) {
   auto c = std::make_shared<Common>();
@@ -23,14 +105,27 @@ void RegisterLsimCommand(CLI::App& app, int* exit_code) {
   AddSourceOptions(cmd, c.get());
   cmd->add_option("--input", c->input, "driven input by name or 1-based index (default: all inputs)");
   cmd->add_option("--input-signal", *signal, "step, impulse, sine, or a file with columns t,u (or t,u1..um)");
-  cmd->add_option("--amplitude", *amplitude, "step/impulse/sine amplitude (default 1)");
-  cmd->add_option("--frequency", *frequency, "sine frequency, rad/s (default 1)");
-  cmd->add_option("--t-final", *t_final, "end time, s (default 10)");
-  cmd->add_option("--dt", *dt, "output step, s (default 0.01)");
+  // Values read and checked as the model file's (option_values.h): --t-final as a t_end, --dt
+  // as an output_step.
+  cmd->add_option("--amplitude", *amplitude, "step/impulse/sine amplitude (default 1)")
+      ->transform(QuantityValue(io::kDimensionless));
+  cmd->add_option("--frequency", *frequency, "sine frequency, rad/s (default 1)")
+      ->transform(QuantityValue(io::kAngularRate));
+  cmd->add_option("--t-final", *t_final, "end time, s (default 10)")
+      ->transform(QuantityValue(io::kTime, LikeSetting("t_end")));
+  cmd->add_option("--dt", *dt, "output step, s (default 0.01)")
+      ->transform(QuantityValue(io::kTime, LikeSetting("output_step")));
+  auto x0_file = std::make_shared<std::string>();
+  cmd->add_option("--x0", *x0_file,
+                  "initial perturbation of the linear state: n numbers, or a CSV header of state names "
+                  "and one row (unnamed states 0); default 0");
   cmd->add_option("--integrator", *method, "exact (matrix exponential, default) or adams (CR-144020 III-76)")
       ->check(CLI::IsMember({"exact", "adams"}));
-  cmd->callback([c, signal, amplitude, frequency, t_final, dt, method, exit_code]() {
+  cmd->callback([c, signal, amplitude, frequency, t_final, dt, method, x0_file, exit_code]() {
     Run("lsim", exit_code, [&]() {
+      if (const auto problem = integration::CheckStepResolution("output_step", *dt, *t_final,
+                                                                "--dt", "--t-final"))
+        throw UsageError(problem->message + " (" + problem->hint + ")");
       const lin::StateSpace sys = linear_source::LoadSystem(*c, WarnOnStderr, nullptr);
       std::vector<int> inputs;
       if (!c->input.empty()) {
@@ -70,6 +165,7 @@ void RegisterLsimCommand(CLI::App& app, int* exit_code) {
       }
       lin::TimeResponseOptions options;
       options.t_final_s = *t_final;
+      if (!x0_file->empty()) options.x0 = ReadInitialPerturbation(*x0_file, sys.state_names);
       options.dt_s = *dt;
       options.method = *method == "adams" ? lin::TimeResponseOptions::Method::kAdams
                                           : lin::TimeResponseOptions::Method::kExact;

@@ -3,12 +3,12 @@
 #include <Eigen/Core>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 
 #include "app/cli/commands.h"
 #include "core/dynamics/beam_fe.h"
+#include "core/io/atomic_file.h"
 
 namespace flexdyn::cli {
 namespace {
@@ -20,19 +20,20 @@ struct MakeBeamArgs {
   std::string out_dir;
 };
 
-bool WriteMatrix(const std::string& path, const std::string& header, const Eigen::MatrixXd& A) {
-  std::ofstream out(path);
-  if (!out) return false;
-  out << header;
+// Writes `header` and A (one row per line, %.17g) atomically (core/io/atomic_file.h).
+bool WriteMatrix(const std::string& path, const std::string& header, const Eigen::MatrixXd& A,
+                 std::string* error) {
+  std::string text = header;
   char buf[32];
   for (int i = 0; i < A.rows(); ++i) {
     for (int j = 0; j < A.cols(); ++j) {
       std::snprintf(buf, sizeof(buf), "%.17g", A(i, j));
-      out << (j ? " " : "") << buf;
+      if (j) text += ' ';
+      text += buf;
     }
-    out << "\n";
+    text += '\n';
   }
-  return static_cast<bool>(out);
+  return io::WriteFileAtomically(path, text, error);
 }
 
 int RunMakeBeam(const MakeBeamArgs& args) {
@@ -96,8 +97,9 @@ int RunMakeBeam(const MakeBeamArgs& args) {
   };
   for (const Out& o : outs) {
     const std::string path = (dir / o.name).string();
-    if (!WriteMatrix(path, o.header, *o.matrix)) {
-      std::cerr << "flexdyn-cli make-beam: error: cannot write '" << path << "'\n";
+    std::string error;
+    if (!WriteMatrix(path, o.header, *o.matrix, &error)) {
+      std::cerr << "flexdyn-cli make-beam: error: " << error << "\n";
       return 1;
     }
   }

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/option_values.h"
 #include "core/dynamics/system_pose.h"
 #include "core/integration/simulator.h"
 #include "core/io/model_file.h"
@@ -113,6 +114,7 @@ void RegisterPoseCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--results", args->results,
                   "results CSV of `simulate` for this model (default: the initial state)");
   cmd->add_option("--at", args->at_s, "time, s: the last row at or before it (default: last row)")
+      ->transform(QuantityValue(io::kTime))  // '2 min' works; nan, inf are errors
       ->each([args](const std::string&) { args->at_given = true; });
   cmd->add_flag("--fe-nodes", args->fe_nodes, "also print every FE node, deformed, in N");
   cmd->add_flag("--conventional", args->conventional, "compile as simulate --conventional did");

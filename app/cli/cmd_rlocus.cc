@@ -7,6 +7,8 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/linear_common.h"
+#include "app/cli/option_values.h"
+#include "core/io/atomic_file.h"
 #include "core/io/state_space_file.h"
 #include "core/linear/root_locus.h"
 
@@ -27,7 +29,8 @@ void RegisterRlocusCommand(CLI::App& app, int* exit_code) {
   AddChannelOptions(cmd, c.get());
   cmd->add_option("--k", *k_file, "gains, one per line (default: adaptive 0..k_max)");
   cmd->add_flag("--negative", *negative, "complementary locus, k from 0 to -inf");
-  cmd->add_option("--kmax", *k_max, "largest |k| (default: from the zero-pole gain and relative degree)");
+  cmd->add_option("--kmax", *k_max, "largest |k| (default: from the zero-pole gain and relative degree)")
+      ->transform(QuantityValue(io::kDimensionless, NotNegative("the default")));
   cmd->add_option("--info", *info_file, "also write asymptotes and breakaway points (JSON)");
   cmd->add_option("--point", *point, "print the gain and damping at s = RE IM (JSON) instead")->expected(2);
   cmd->callback([c, k_file, negative, k_max, info_file, point, exit_code]() {
@@ -58,8 +61,7 @@ void RegisterRlocusCommand(CLI::App& app, int* exit_code) {
       }
       Emit(*c, text);
       if (!info_file->empty()) {
-        std::ofstream f(*info_file);
-        if (!f) throw CommandError("cannot write '" + *info_file + "'");
+        std::ostringstream f;  // written atomically below (core/io/atomic_file.h)
         f << "{\n  \"open_loop_poles\": " << ComplexListJson(rl.open_loop_poles)
           << ",\n  \"open_loop_zeros\": " << ComplexListJson(rl.open_loop_zeros)
           << ",\n  \"root_gain\": " << JsonNumber(rl.root_gain)
@@ -75,6 +77,8 @@ void RegisterRlocusCommand(CLI::App& app, int* exit_code) {
             << ", \"k\": " << JsonNumber(b.k) << "}";
         }
         f << "]\n}\n";
+        std::string error;
+        if (!io::WriteFileAtomically(*info_file, f.str(), &error)) throw CommandError(error);
       }
     });
   });

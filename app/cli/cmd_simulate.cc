@@ -1,14 +1,18 @@
 // flexdyn-cli validate / simulate.
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
+#include <array>
 #include <iostream>
 #include <memory>
 
 #include "app/cli/commands.h"
 #include "core/integration/simulator.h"
+#include "core/io/atomic_file.h"
 #include "core/io/model_file.h"
 #include "core/io/results_csv.h"
+#include "core/io/results_mat.h"
 #include "core/io/results_writer.h"
 #include "core/io/state_file.h"
 #include "core/io/units.h"
@@ -29,8 +33,48 @@ std::shared_ptr<const Model> LoadModel(const std::string& path, const CompileOpt
   return diags.has_errors() ? nullptr : model;
 }
 
+// SIGINT, SIGTERM and SIGHUP during a run stop it through the simulator's cancel path, so that
+// the rows so far are written; the exit status is then 128 + the signal number (130, 143, 129).
+// The handler only records the signal; StderrProgress::CancelRequested polls it.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void RecordStopSignal(int signal_number) { g_stop_signal = signal_number; }
+
+// Installs the handlers for its lifetime (the run and the writing of its results), then puts
+// the previous ones back. Further signals while the results are written are recorded only.
+class StopSignalScope {
+ public:
+  StopSignalScope() {
+    struct sigaction action {};
+    action.sa_handler = RecordStopSignal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = 0;  // no SA_RESTART: a blocking write returns EINTR and is retried
+    for (size_t i = 0; i < kSignals.size(); ++i) sigaction(kSignals[i], &action, &previous_[i]);
+  }
+  ~StopSignalScope() {
+    for (size_t i = 0; i < kSignals.size(); ++i) sigaction(kSignals[i], &previous_[i], nullptr);
+  }
+  StopSignalScope(const StopSignalScope&) = delete;
+  StopSignalScope& operator=(const StopSignalScope&) = delete;
+
+ private:
+  static constexpr std::array<int, 3> kSignals = {SIGINT, SIGTERM, SIGHUP};
+  std::array<struct sigaction, 3> previous_{};
+};
+
+const char* SignalName(int signal_number) {
+  switch (signal_number) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    default: return "a signal";
+  }
+}
+
 class StderrProgress : public integration::RunObserver {
  public:
+  bool CancelRequested() override { return g_stop_signal != 0; }
+
   void OnProgress(double t, double t_end) override {
     const int percent = static_cast<int>(100.0 * t / t_end);
     if (percent >= next_) {
@@ -104,6 +148,7 @@ void RegisterSimulateCommand(CLI::App& app, int* exit_code) {
     std::string method;
     bool conventional = false;
     std::string initial_state, restart;
+    std::string mat_version = "5";
     SettingOption at{"t_end", io::kTime};  // a time, checked like t_end (finite, > 0)
   };
   auto args = std::make_shared<Args>();
@@ -119,7 +164,11 @@ void RegisterSimulateCommand(CLI::App& app, int* exit_code) {
       ->check(CLI::IsMember({"adams", "bdf"}));
   cmd->add_flag("--conventional", args->conventional,
                 "report's formulation: no geometric stiffening");
-  cmd->add_option("--out", args->out, "results CSV (default: MODEL name + .csv)");
+  cmd->add_option("--out", args->out,
+                  "results CSV, or a MAT-file when it ends in .mat (default: MODEL name + .csv)");
+  cmd->add_option("--mat-version", args->mat_version,
+                  "--out FILE.mat: 5 (Level 5, compressed; default) or 7.3 (HDF5)")
+      ->check(CLI::IsMember({"5", "7", "7.3"}));
   cmd->add_option("--initial-state", args->initial_state,
                   "start at t = 0 from this state (one value per state, the results columns "
                   "after t; as linearize --state)");
@@ -233,12 +282,24 @@ void RegisterSimulateCommand(CLI::App& app, int* exit_code) {
       std::cerr << "simulate: continuing from t = " << sim.t_start << " s (row " << row << " of "
                 << args->restart << ")\n";
     }
+    // The output is created before the run (a .part next to it), so that an unwritable --out
+    // is an error now, not after the run.
+    io::AtomicFile out_file;
+    std::string error;
+    if (!io::OpenResultsFile(out, &out_file, &error)) {
+      std::cerr << "flexdyn-cli: error: " << error << "\n";
+      *exit_code = 1;
+      return;
+    }
+    StopSignalScope stop_signals;
     integration::TimeHistory history;
     StderrProgress progress;
     const integration::RunResult result = integration::Simulate(model, sim, &history, &progress);
-    std::string error;
-    if (!io::WriteResultsCsv(history, out, &error)) {
-      std::cerr << "flexdyn-cli: error: " << error << "\n";
+    io::MatVersion mat_version = io::MatVersion::kV5;
+    io::ParseMatVersion(args->mat_version, &mat_version);
+    if (io::IsMatPath(out) ? !io::WriteResultsMat(history, out, &error, mat_version)  // --out r.mat
+                           : !io::WriteResultsCsv(history, &out_file, &error)) {
+      std::cerr << "flexdyn-cli: error: " << error << " (the results of the run are lost)\n";
       *exit_code = 1;
       return;
     }
@@ -247,6 +308,16 @@ void RegisterSimulateCommand(CLI::App& app, int* exit_code) {
     std::cerr << "simulate: " << history.num_rows() << " rows written to " << out << " ("
               << result.num_steps << " steps, " << result.num_rhs_evaluations
               << " evaluations)\n";
+    if (const int signal_number = g_stop_signal; signal_number != 0) {
+      std::cerr << "flexdyn-cli: stopped by " << SignalName(signal_number) << " at t = "
+                << result.t_reached << " s";
+      if (history.num_rows() > 0)
+        std::cerr << " (results up to t = " << history.Row(history.num_rows() - 1)(0)
+                  << " s kept in " << out << ")";
+      std::cerr << "\n";
+      *exit_code = 128 + signal_number;
+      return;
+    }
     if (result.status != integration::RunStatus::kCompleted) {
       std::cerr << "flexdyn-cli: error: " << result.message;
       if (history.num_rows() > 0)

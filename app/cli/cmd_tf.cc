@@ -17,11 +17,41 @@ using flexdyn::io::JsonNumber;
 using flexdyn::io::JsonString;
 namespace lin = flexdyn::linear;
 
+namespace {
+
+// CR-144020 III-69: {"gain", "origin_zeros", "origin_poles", "numerator": [...],
+// "denominator": [...], "text"}; first-order factors {order 1, root, tau_s, corner_rad_s},
+// second-order {order 2, root (Im > 0), zeta, wn_rad_s}.
+std::string BodeFactorsJson(const std::vector<lin::BodeFactor>& factors) {
+  std::string s = "[";
+  for (size_t i = 0; i < factors.size(); ++i) {
+    const lin::BodeFactor& f = factors[i];
+    s += (i ? ",\n      " : "\n      ") + std::string("{\"order\": ") + std::to_string(f.order) +
+         ", \"root\": {\"re\": " + JsonNumber(f.root.real()) + ", \"im\": " + JsonNumber(f.root.imag()) + "}";
+    if (f.order == 1) {
+      s += ", \"tau_s\": " + JsonNumber(f.tau_s) + ", \"corner_rad_s\": " + JsonNumber(f.corner_rad_s) + "}";
+    } else {
+      s += ", \"zeta\": " + JsonNumber(f.zeta) + ", \"wn_rad_s\": " + JsonNumber(f.wn_rad_s) + "}";
+    }
+  }
+  return s + "]";
+}
+
+std::string BodeFormJson(const lin::BodeForm& form) {
+  return "{\"gain\": " + JsonNumber(form.gain) + ", \"origin_zeros\": " +
+         std::to_string(form.num_origin_zeros) + ", \"origin_poles\": " +
+         std::to_string(form.num_origin_poles) + ",\n    \"numerator\": " +
+         BodeFactorsJson(form.numerator) + ",\n    \"denominator\": " + BodeFactorsJson(form.denominator) +
+         ",\n    \"text\": " + JsonString(lin::FormatBodeForm(form)) + "}";
+}
+
+}  // namespace
+
 void RegisterTfCommand(CLI::App& app, int* exit_code) {
   auto c = std::make_shared<Common>();
   auto mimo = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("tf", "Transfer function: poles, zeros, root gain, Bode gain, "
-                                           "relative degree (JSON)");
+                                           "relative degree, Bode-form factors (JSON)");
   AddSourceOptions(cmd, c.get());
   AddChannelOptions(cmd, c.get());
   cmd->add_flag("--transmission-zeros", *mimo, "multivariable transmission zeros of all inputs/outputs");
@@ -57,6 +87,7 @@ void RegisterTfCommand(CLI::App& app, int* exit_code) {
         << ",\n  \"num_origin_zeros\": " << tf.num_origin_zeros
         << ",\n  \"identically_zero\": " << (tf.identically_zero ? "true" : "false")
         << ",\n  \"feedthrough\": " << JsonNumber(tf.feedthrough)
+        << ",\n  \"bode_form\": " << BodeFormJson(lin::CalcBodeForm(tf))
         << ",\n  \"warnings\": " << StringListJson(warnings) << "\n}\n";
       Emit(*c, s.str());
     });

@@ -10,6 +10,7 @@ void RegisterValidateCommand(CLI::App& app, int* exit_code);
 void RegisterSimulateCommand(CLI::App& app, int* exit_code);
 void RegisterMakeBeamCommand(CLI::App& app, int* exit_code);
 void RegisterPoseCommand(CLI::App& app, int* exit_code);  // what the 3-D view shows
+void RegisterInspectCommand(CLI::App& app, int* exit_code);  // compiled mass properties
 // Linear analysis (docs/linear-analysis.md), one file each: cmd_linearize.cc .. cmd_lsim.cc.
 void RegisterLinearizeCommand(CLI::App& app, int* exit_code);
 void RegisterEigCommand(CLI::App& app, int* exit_code);

@@ -5,6 +5,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/cli/option_values.h"
+#include "core/io/atomic_file.h"
 #include "core/io/state_space_file.h"
 
 namespace flexdyn::cli {
@@ -24,13 +26,15 @@ void WarnOnStderr(const std::string& message) {
 
 void Emit(const Common& c, const std::string& text) {
   if (c.out_file.empty()) {
+    // A full disk or a closed pipe behind stdout is an error, not a silent success.
     std::cout << text;
+    std::cout.flush();
+    if (!std::cout) throw CommandError("cannot write to standard output");
     return;
   }
-  std::ofstream f(c.out_file, std::ios::binary);
-  if (!f) throw CommandError("cannot write '" + c.out_file + "'");
-  f << text;
-  if (!f) throw CommandError("error writing '" + c.out_file + "'");
+  // Atomic (core/io/atomic_file.h): temporary file + rename; a device is written in place.
+  std::string error;
+  if (!io::WriteFileAtomically(c.out_file, text, &error)) throw CommandError(error);
 }
 
 std::string Num(double v) {
@@ -58,6 +62,9 @@ void Run(const std::string& name, int* exit_code, const std::function<void()>& b
   try {
     body();
     *exit_code = 0;
+  } catch (const UsageError& e) {  // a bad combination of option values (option_values.h)
+    std::cerr << "flexdyn-cli " << name << ": error: " << e.what() << "\n";
+    *exit_code = 2;
   } catch (const std::exception& e) {
     std::cerr << "flexdyn-cli " << name << ": error: " << e.what() << "\n";
     *exit_code = 1;

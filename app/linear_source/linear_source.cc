@@ -19,7 +19,9 @@ using Error = LinearSourceError;
 bool MakeRequest(const LinearSourceOptions& c, lin::OperatingPointRequest* req, Diagnostics* diagnostics) {
   const ModelSpec spec = io::ReadModelFile(c.model, diagnostics);
   if (diagnostics->has_errors()) return false;
-  req->model = Compile(spec, CompileOptions{}, diagnostics);
+  CompileOptions compile_options;
+  compile_options.geometric_stiffening = !c.conventional;
+  req->model = Compile(spec, compile_options, diagnostics);
   if (!req->model || diagnostics->has_errors()) return false;
   req->source_name = c.model;
   if (c.at_time_s >= 0.0) {
@@ -137,6 +139,8 @@ void AddLinearizationOptions(CLI::App* cmd, LinearSourceOptions* c) {
   cmd->add_option("--method", c->method, "MODEL linearization: richardson (default) or report")
       ->check(CLI::IsMember({"richardson", "report"}));
   cmd->add_option("--digits", c->digits, "report method: significant digits to agree (default 5)");
+  cmd->add_flag("--conventional", c->conventional,
+                "MODEL: compile without geometric stiffening (as simulate --conventional)");
 }
 
 void AddChannelOptions(CLI::App* cmd, LinearSourceOptions* c) {
@@ -163,6 +167,9 @@ linear::StateSpace LoadSystem(const LinearSourceOptions& c, const WarningSink& w
   if (points > 1) throw Error("give at most one of --at-time, --state, --equilibrium");
   if (points > 0 && c.model.empty()) {
     throw Error("--at-time, --state and --equilibrium choose where a MODEL is linearized");
+  }
+  if (c.conventional && c.model.empty()) {
+    throw Error("--conventional chooses how a MODEL is compiled; --ss/--mat/--json are already linear");
   }
   if (!c.model.empty()) {
     const lin::LinearizationOptions options = MakeLinearizationOptions(c);

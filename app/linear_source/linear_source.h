@@ -34,6 +34,9 @@ struct LinearSourceOptions {
   std::vector<std::string> feedback;  ///< Type VII feedback channels (MODEL with roles)
   std::string method = "richardson";
   int digits = 5;
+  /// --conventional: compile the MODEL without geometric stiffening (CompileOptions), as
+  /// `simulate --conventional` does: the report's conventional formulation.
+  bool conventional = false;
 };
 
 /// A bad option combination or an unreadable model, state, state-space or partition file; the
@@ -49,7 +52,7 @@ using WarningSink = std::function<void(const std::string& message)>;
 
 /// MODEL, --at-time, --state, --equilibrium, --ss, --mat, --json.
 void AddModelSourceOptions(CLI::App* cmd, LinearSourceOptions* options);
-/// --method, --digits (MODEL linearization).
+/// --method, --digits, --conventional (MODEL linearization).
 void AddLinearizationOptions(CLI::App* cmd, LinearSourceOptions* options);
 /// --input, --output, --partition, --type, --feedback.
 void AddChannelOptions(CLI::App* cmd, LinearSourceOptions* options);

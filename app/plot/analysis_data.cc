@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/io/modes_csv.h"
 #include "core/linear/transfer_function.h"
 
 namespace flexdyn::plot {
@@ -121,11 +122,7 @@ std::string FormatAnalysisCsv(const AnalysisData& data) {
       break;
     }
     case AnalysisKind::kEigenvalues:
-      text = "re,im,wn_rad_s,freq_Hz,zeta\n";
-      for (const lin::Mode& m : data.modes) {
-        text += Num(m.eigenvalue.real()) + "," + Num(m.eigenvalue.imag()) + "," + Num(m.wn_rad_s) + "," +
-                Num(m.freq_Hz) + "," + Num(m.zeta) + "\n";
-      }
+      text = io::ModesCsv(data.modes);  // = flexdyn-cli eig
       break;
     case AnalysisKind::kStep: {
       const lin::TimeResponse& r = data.step;

@@ -17,6 +17,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace flexdyn::workbench {
 namespace {
@@ -55,10 +56,13 @@ class ModeFilter : public QSortFilterProxyModel {
   bool oscillatory_only_ = false;
 };
 
+// An undefined value (NaN: zeta of an eigenvalue at 0, the time constant of a mode that does not
+// decay) is an empty cell that sorts after every number, as `flexdyn-cli eig` leaves it empty.
 QStandardItem* NumberItem(double value, int precision = 6) {
-  auto* item = new QStandardItem(std::isinf(value) ? QStringLiteral("inf")
-                                                   : QString::number(value, 'g', precision));
-  item->setData(value, kSortRole);
+  auto* item = new QStandardItem(std::isnan(value)   ? QString()
+                                 : std::isinf(value) ? QStringLiteral("inf")
+                                                     : QString::number(value, 'g', precision));
+  item->setData(std::isnan(value) ? std::numeric_limits<double>::max() : value, kSortRole);
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   return item;
 }

@@ -1,16 +1,58 @@
 #include "core/dynamics/control_coupling.h"
 
 #include "core/control/control_system.h"
+#include "core/dynamics/momentum_wheels.h"
+#include "core/dynamics/monitors.h"
 #include "core/dynamics/sensor_outputs.h"
 
 namespace flexdyn::dynamics {
 
-void CalcControlSignals(const Model& model, double t, const Eigen::VectorXd& y, Workspace* ws) {
+namespace {
+
+// The appendix-D monitors at the positions and velocities of *ws, before the mass matrices and
+// wheel kinematics of this evaluation are formed (step 4): they depend on the state only.
+Monitors CalcStateMonitors(const Model& model, double t, const Eigen::VectorXd& y, Workspace* ws) {
+  for (int j = 0; j < model.num_bodies(); ++j) {
+    const Body& body = model.body(j);
+    if (body.num_modes > 0) body.inertia.CalcMassMatrix(ws->bodies[j].xi, &ws->bodies[j].m);
+  }
+  if (model.num_wheels() > 0) UpdateWheels(model, t, y, ws);  // spin axes and rates only
+  return CalcMonitors(model, *ws);
+}
+
+// The state signals `which` (Model::state_signals() entries) into s.
+void CalcStateSignals(const Model& model, double t, const Eigen::VectorXd& y,
+                      const std::vector<StateSignal>& which, Workspace* ws, Eigen::VectorXd* s) {
+  bool monitors = false;
+  for (const StateSignal& ss : which) monitors = monitors || ss.kind == StateSignal::Kind::kMonitor;
+  Monitors mon;
+  if (monitors) mon = CalcStateMonitors(model, t, y, ws);
+  for (const StateSignal& ss : which) {
+    double v = 0.0;
+    switch (ss.kind) {
+      case StateSignal::Kind::kPosition: v = y(ss.index); break;
+      case StateSignal::Kind::kSpeed: v = ws->u(ss.index); break;
+      case StateSignal::Kind::kEulerAngle: v = ws->hinges[ss.hinge].coords.theta(ss.index); break;
+      case StateSignal::Kind::kMonitor: {
+        const double all[8] = {mon.H_N(0), mon.H_N(1), mon.H_N(2), mon.L_N(0), mon.L_N(1),
+                               mon.L_N(2), mon.energy, mon.closure_error};
+        v = all[ss.index];
+        break;
+      }
+    }
+    (*s)(ss.signal) = v;
+  }
+}
+
+}  // namespace
+
+void CalcControlSignals(const Model& model, double t, const Eigen::VectorXd& y, Workspace* ws,
+                        bool all_signals) {
   Eigen::VectorXd sensors;
-  CalcSensorOutputs(model, t, *ws, &sensors, &model.control_sensors_read());
+  CalcSensorOutputs(model, t, *ws, &sensors, all_signals ? nullptr : &model.control_sensors_read());
   Eigen::VectorXd& s = ws->control_signals;
   const int num_commanded = static_cast<int>(model.commanded_coordinates().size());
-  s.resize(sensors.size() + 2 * model.num_wheels() + 2 * num_commanded);
+  s.setZero(static_cast<Eigen::Index>(model.control_signal_names().size()));
   s.head(sensors.size()) = sensors;
   const int offset = model.aux_state_offset();
   Eigen::Index i_s = sensors.size();
@@ -25,6 +67,10 @@ void CalcControlSignals(const Model& model, double t, const Eigen::VectorXd& y, 
     s(i_s++) = y(offset + cc.aux_index);
     s(i_s++) = y(offset + cc.aux_index + 1);
   }
+  (void)num_commanded;
+  // Hinge and modal coordinates and rates, monitors: only those read (or all, on request).
+  CalcStateSignals(model, t, y, all_signals ? model.state_signals() : model.control_state_signals(),
+                   ws, &s);
 }
 
 void EvaluateControllers(const Model& model, double t, const Eigen::VectorXd& y, Workspace* ws) {

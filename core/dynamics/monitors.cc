@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/dynamics/environment.h"
+#include "core/dynamics/force_elements.h"
 #include "core/dynamics/momentum_wheels.h"
 
 namespace flexdyn::dynamics {
@@ -25,7 +26,8 @@ Monitors CalcMonitors(const Model& model, const Workspace& ws) {
   for (int k = 0; k < model.num_hinges(); ++k) {
     const Hinge& hinge = model.hinge(k);
     const HingeWork& hw = ws.hinges[k];
-    for (int c : hinge.free_coords) mon.potential += hinge.coords[c].spring.Energy(hw.beta(c));
+    for (int c : hinge.free_coords)
+      if (!(hinge.quaternion && c < 3)) mon.potential += hinge.coords[c].spring.Energy(hw.beta(c));
     if (!hinge.in_tree) {
       for (int c : hinge.constrained_coords) {
         closure2 += hw.closure(c) * hw.closure(c);
@@ -34,6 +36,7 @@ Monitors CalcMonitors(const Model& model, const Workspace& ws) {
     }
   }
   mon.potential += CalcEnvironmentPotential(model, ws.time, ws);  // gravity, environment.h
+  mon.potential += CalcForceElementPotential(model, ws);  // force_elements.h
   mon.closure_error = rows > 0 ? std::sqrt(closure2 / rows) : 0.0;
   mon.energy = mon.kinetic + mon.potential;
   return mon;

@@ -7,6 +7,7 @@
 #include "core/dynamics/commanded_coordinates.h"
 #include "core/dynamics/constraint_solver.h"
 #include "core/dynamics/control_coupling.h"
+#include "core/dynamics/force_elements.h"
 #include "core/dynamics/generalized_inputs.h"
 #include "core/dynamics/geometric_stiffening_load.h"
 #include "core/dynamics/momentum_wheels.h"
@@ -184,7 +185,8 @@ void AddHingeSpringForces(const Model& model, Workspace* ws) {
     HingeWork& hw = ws->hinges[k];
     for (int c : hinge.free_coords) {
       const SpringLaw& spring = hinge.coords[c].spring;
-      if (!spring.present) continue;
+      // Quaternion hinges: the rotation-vector spring of force_elements.h.
+      if (!spring.present || (hinge.quaternion && c < 3)) continue;
       const double f = spring.Force(hw.beta(c), hw.beta_dot(c));
       // Virtual power f * beta_dot_c = f * (b_p U_m + b_q U_n)_c.
       if (hinge.p.body >= 0) ws->bodies[hinge.p.body].G += hw.coeff.b_p.row(c).transpose() * f;
@@ -267,6 +269,7 @@ void AssembleStateDerivative(const Model& model, Workspace* ws, Eigen::VectorXd*
   for (size_t i = 0; i < ind.size(); ++i) (*ydot)(nq + static_cast<int>(i)) = u_dot(ind[i]);
   if (model.num_wheels() > 0) CalcWheelRates(model, *ws, ydot);
   if (!model.commanded_coordinates().empty()) CalcCommandedStateRates(model, *ws, ydot);
+  CalcActuatorStateRates(model, *ws, ydot);
   if (model.control() != nullptr)
     ydot->segment(model.control_state_offset(), ws->control_state_dot.size()) = ws->control_state_dot;
 }
@@ -308,8 +311,10 @@ EvalStatus CalcStateDerivative(const Model& model, double t, const Eigen::Vector
   // Step 4: mass matrices and force vectors.
   if (!CalcMassMatricesAndForces(model, t, ws, &status)) return status;
   AddHingeSpringForces(model, ws);
+  AddForceElementForces(model, ws);  // springs, tethers, bushings, quaternion hinge springs
   AddAppliedForces(model, t, ws);
   if (ws->input_forces.size() > 0) AddGeneralizedInputForces(model, ws->input_forces, ws);
+  AddActuatorForces(model, y, ws);  // controllers' hinge and modal forces, generalized_inputs.h
   if (model.num_wheels() > 0) AddWheelForces(model, ws);
   // Step 5: Lagrange multipliers (II-6) and accelerations (II-1); with geometric stiffening,
   // repeated for the load of the accelerations themselves (geometric_stiffening_load.h).

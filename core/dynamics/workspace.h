@@ -109,6 +109,9 @@ class Workspace {
   Eigen::VectorXd control_commands;  ///< Model::control_command_names() values (+ command_inputs)
   Eigen::VectorXd control_state_dot; ///< rates of the controller continuous states
   Eigen::VectorXd control_discrete;  ///< held discrete states, updated by the simulator
+  /// Applied forces of the generalized-force actuators along the speeds (num_speeds;
+  /// core/dynamics/generalized_inputs.h AddActuatorForces), empty for a model without them.
+  Eigen::VectorXd actuator_forces;
 };
 
 }  // namespace flexdyn::dynamics

@@ -145,6 +145,16 @@ std::string DescribeFlag(int flag) {
 }
 
 // One output row from the workspace after an evaluation at (t, y).
+// (hinge, coordinate) of every prescribed coordinate, in hinge order: their value, rate and
+// acceleration are output columns (they are not states).
+std::vector<std::pair<int, int>> PrescribedCoordinates(const Model& model) {
+  std::vector<std::pair<int, int>> list;
+  for (int k = 0; k < model.num_hinges(); ++k)
+    for (int c = 0; c < 6; ++c)
+      if (model.hinge(k).coords[c].mode == CoordinateMode::kPrescribed) list.emplace_back(k, c);
+  return list;
+}
+
 Eigen::VectorXd OutputRow(const Model& model, double t, const Eigen::VectorXd& y,
                           const dynamics::Workspace& ws, int num_columns) {
   Eigen::VectorXd row(num_columns);
@@ -173,6 +183,11 @@ Eigen::VectorXd OutputRow(const Model& model, double t, const Eigen::VectorXd& y
   Eigen::VectorXd wheels;
   dynamics::CalcWheelOutputs(model, ws, &wheels);
   row.segment(c, wheels.size()) = wheels;
+  c += static_cast<int>(wheels.size());
+  for (const auto& [k, i] : PrescribedCoordinates(model)) {
+    model.hinge(k).coords[i].prescribed.Eval(t, &row(c), &row(c + 1), &row(c + 2));
+    c += 3;
+  }
   return row;
 }
 
@@ -316,46 +331,63 @@ double TimeResolution(double t_end) {
   return 100.0 * std::numeric_limits<double>::epsilon() * std::abs(t_end);
 }
 
-std::optional<SettingProblem> CheckSimulationSetting(const std::string& name, double value) {
+std::optional<SettingProblem> CheckSimulationSetting(const std::string& name, double value,
+                                                     const std::string& label) {
   const bool time = name == "t_end" || name == "output_step" || name == "max_step";
   if (!time && name != "rtol" && name != "atol")
     throw std::invalid_argument("CheckSimulationSetting: unknown setting '" + name + "'");
+  const std::string what = label.empty() ? name : label;
   const std::string got = ", got " + Num(value) + (time && std::isfinite(value) ? " s" : "");
   if (std::isnan(value))
-    return SettingProblem{name + " must be a number" + got, "give a finite value"};
+    return SettingProblem{what + " must be a number" + got, "give a finite value"};
   if (name == "max_step") {
     if (value < 0.0)
-      return SettingProblem{"max_step must not be negative" + got,
+      return SettingProblem{what + " must not be negative" + got,
                             "give a value > 0, or 0 for no limit"};
     if (std::isinf(value))
-      return SettingProblem{"max_step must be finite" + got, "give a value > 0, or 0 for no limit"};
+      return SettingProblem{what + " must be finite" + got, "give a value > 0, or 0 for no limit"};
     return std::nullopt;
   }
-  if (!(value > 0.0)) return SettingProblem{name + " must be positive" + got, "give a value > 0"};
+  if (!(value > 0.0)) return SettingProblem{what + " must be positive" + got, "give a value > 0"};
   if (name == "rtol" && value >= 1.0)
-    return SettingProblem{"rtol must be below 1" + got,
+    return SettingProblem{what + " must be below 1" + got,
                           "rtol is a relative tolerance such as 1e-8"};
   if (std::isinf(value))
-    return SettingProblem{name + " must be finite" + got, "give a finite value > 0"};
+    return SettingProblem{what + " must be finite" + got, "give a finite value > 0"};
   return std::nullopt;
 }
 
 std::optional<SettingProblem> CheckStepResolution(const std::string& name, double step,
-                                                  double t_end) {
+                                                  double t_end, const std::string& label,
+                                                  const std::string& t_end_label) {
   // Values that fail their own checks are reported by CheckSimulationSetting.
   if (!(step > 0.0) || !std::isfinite(step) || !(t_end > 0.0) || !std::isfinite(t_end))
     return std::nullopt;
+  const std::string what = label.empty() ? name : label;
+  const std::string end = t_end_label.empty() ? std::string("t_end") : t_end_label;
+  // Rounded up to two digits, for the hints.
+  auto round_up = [](double x) {
+    const double scale = std::pow(10.0, std::floor(std::log10(x)) - 1.0);
+    return std::ceil(x / scale - 1e-9) * scale;
+  };
   const double resolution = TimeResolution(t_end);
-  if (step >= resolution) return std::nullopt;
-  // The smallest acceptable step rounded up to two digits, for the hint.
-  const double scale = std::pow(10.0, std::floor(std::log10(resolution)) - 1.0);
-  const double at_least = std::ceil(resolution / scale) * scale;
-  return SettingProblem{
-      name + " " + Num(step) + " s is below the time resolution at t_end = " + Num(t_end) + " s (" +
-          Approx(resolution) + " s): near t_end, t + " + name +
-          " rounds to t or nearly, so steps this small are lost in round-off",
-      "give " + name + " >= " + Approx(at_least) + " s" +
-          (name == "max_step" ? ", or 0 for no limit" : "") + ", or a shorter t_end"};
+  if (step < resolution) {
+    return SettingProblem{
+        what + " " + Num(step) + " s is below the time resolution at " + end + " = " + Num(t_end) +
+            " s (" + Approx(resolution) + " s): near " + end + ", t + " + what +
+            " rounds to t or nearly, so steps this small are lost in round-off",
+        "give " + what + " >= " + Approx(round_up(resolution)) + " s" +
+            (name == "max_step" ? ", or 0 for no limit" : "") + ", or a shorter " + end};
+  }
+  if (name == "output_step" && t_end / step > kMaxOutputRows) {
+    return SettingProblem{
+        what + " " + Num(step) + " s gives " + Approx(t_end / step) + " output rows up to " + end +
+            " = " + Num(t_end) + " s, more than the " + Approx(kMaxOutputRows) +
+            " a run may write (8 GB per 10 columns)",
+        "give " + what + " >= " + Approx(round_up(t_end / kMaxOutputRows)) + " s, or a shorter " +
+            end};
+  }
+  return std::nullopt;
 }
 
 std::string CheckSimulationOptions(const SimulationOptions& options) {
@@ -393,6 +425,10 @@ std::vector<std::string> OutputColumns(const Model& model) {
       cols.push_back("lambda." + h.name + "." + kHingeCoordinateNames[c]);
   for (const std::string& s : dynamics::SensorOutputColumns(model)) cols.push_back(s);
   for (const std::string& s : dynamics::WheelOutputColumns(model)) cols.push_back(s);
+  for (const auto& [k, i] : PrescribedCoordinates(model)) {
+    const std::string name = "hinge." + model.hinge(k).name + "." + kHingeCoordinateNames[i];
+    for (const char* suffix : {"", "_dot", "_ddot"}) cols.push_back(name + suffix);
+  }
   return cols;
 }
 
@@ -430,6 +466,17 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
     result.message = "the run must start before t_end = " + TimeText(options.t_end) +
                      " s (t_start = " + TimeText(options.t_start) + " s)";
     return result;
+  }
+  for (const auto& [k, i] : PrescribedCoordinates(model)) {  // after_end: error
+    const double until = model.hinge(k).coords[i].prescribed.ValidUntil();
+    if (options.t_end > until) {
+      result.status = RunStatus::kFailed;
+      result.message = "hinges[" + model.hinge(k).name + "].coordinates." + kHingeCoordinateNames[i] +
+                       ".prescribed: the table ends at t = " + TimeText(until) +
+                       " s (after_end: error) and the run goes to t_end = " +
+                       TimeText(options.t_end) + " s; extend the table or end the run there";
+      return result;
+    }
   }
   const double t0 = options.t_start;
   Eigen::VectorXd y = options.initial_state.size() == n ? options.initial_state : model.initial_state();
@@ -487,7 +534,39 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
     return result;
   }
   if (!append_row(t0)) return result;
-  if (n == 0) return result;
+  // At most kMaxOutputRows outputs (CheckStepResolution bounds output_step below), and at least
+  // one: the last row is at t_end even when output_step is far longer.
+  const long num_outputs =
+      std::max(1L, static_cast<long>(std::ceil(options.t_end / options.output_step - 1e-9)));
+  // A restart continues on the grid of the run from 0: the first output after t0.
+  const long first_output =
+      std::max(1L, static_cast<long>(std::floor(t0 / options.output_step + 1e-9)) + 1);
+  auto output_time = [&](long i) {
+    return std::min(options.t_end, static_cast<double>(i) * options.output_step);
+  };
+  if (n == 0) {  // nothing to integrate (every coordinate locked or prescribed): sample the motion
+    result.t_reached = t0;
+    for (long i = first_output; i <= num_outputs; ++i) {
+      const double t_out = output_time(i);
+      status = dynamics::CalcStateDerivative(model, t_out, y, &ws, &ctx.ydot);
+      if (!status.ok) {
+        result.status = RunStatus::kFailed;
+        result.message = status.message;
+        break;
+      }
+      if (!append_row(t_out)) break;
+      result.t_reached = t_out;
+      if (observer != nullptr) {
+        observer->OnProgress(t_out, options.t_end);
+        if (observer->CancelRequested()) {
+          result.status = RunStatus::kCancelled;
+          result.message = "cancelled at t = " + std::to_string(t_out);
+          break;
+        }
+      }
+    }
+    return result;
+  }
 
   SUNContext sunctx = nullptr;
   SUNContext_Create(nullptr, &sunctx);
@@ -518,17 +597,10 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
   }
   StepCounts counts(mem);
 
-  // At most 1 / (100 eps) outputs (CheckStepResolution bounds output_step below), and at least
-  // one: the last row is at t_end even when output_step is far longer.
-  const long num_outputs =
-      std::max(1L, static_cast<long>(std::ceil(options.t_end / options.output_step - 1e-9)));
-  // A restart continues on the grid of the run from 0: the first output after t0.
-  const long first_output =
-      std::max(1L, static_cast<long>(std::floor(t0 / options.output_step + 1e-9)) + 1);
   double t = t0;
   std::string guard_message;
   for (long i = first_output; i <= num_outputs; ++i) {
-    const double t_out = std::min(options.t_end, static_cast<double>(i) * options.output_step);
+    const double t_out = output_time(i);
     ProgressGuard guard(options, counts, t, t_out);
     // Integrate to t_out. CVODE's stop time is the next event -- a controller's sample hit or
     // PWM edge, or a jump of an applied load or motor torque (a step, a pulse edge) -- or t_end,

@@ -46,16 +46,26 @@ struct SettingProblem {
   std::string hint;     ///< what to give instead
 };
 
+/// Most output rows a run may have: t_end / output_step <= 1e8. More cannot be meant: at 8 bytes
+/// a value that is 8 GB per 10 columns in memory (and some 20 GB of CSV).
+inline constexpr double kMaxOutputRows = 1e8;
+
 /// Checks one setting on its own; `name` is "t_end", "output_step", "rtol", "atol" or
 /// "max_step", `value` in SI (s for the times). t_end and output_step: finite and > 0; rtol:
 /// 0 < rtol < 1; atol: finite and > 0; max_step: finite and >= 0 (0 = no limit). Nothing if
 /// the value is acceptable. Throws std::invalid_argument for an unknown name.
-std::optional<SettingProblem> CheckSimulationSetting(const std::string& name, double value);
+/// `label` (default: `name`) is what the message calls the value, for other values that take a
+/// setting's checks (lsim's "--t-final" is a t_end, its "--dt" an output_step).
+std::optional<SettingProblem> CheckSimulationSetting(const std::string& name, double value,
+                                                     const std::string& label = "");
 
-/// Checks a step (`name` "output_step" or "max_step", s) against TimeResolution(t_end); a
-/// max_step of 0 (no limit) passes. Nothing if the step is acceptable.
+/// Checks a step (`name` "output_step" or "max_step", s) against TimeResolution(t_end) -- a
+/// max_step of 0 (no limit) passes -- and an output_step against kMaxOutputRows. Nothing if the
+/// step is acceptable. `label`, `t_end_label`: what the message calls the two (default: the
+/// setting names).
 std::optional<SettingProblem> CheckStepResolution(const std::string& name, double step,
-                                                  double t_end);
+                                                  double t_end, const std::string& label = "",
+                                                  const std::string& t_end_label = "");
 
 /// Every check above on `options` (and max_num_steps > 0), one line "message (hint)" per
 /// problem; empty if Simulate accepts the options.

@@ -20,9 +20,11 @@
 #include <sstream>
 
 #include "core/integration/simulator.h"
+#include "core/io/atomic_file.h"
 #include "core/io/matrix_file.h"
 #include "core/io/model_file_control.h"
 #include "core/io/model_file_environment.h"
+#include "core/io/model_file_forces.h"
 #include "core/io/model_file_geometry.h"
 #include "core/io/spec_field_parse.h"
 #include "core/io/units.h"
@@ -346,6 +348,13 @@ class ModelReader {
   void ReadModalIntegrals(const Item& item, int modes_given, FlexibleSpec* flex);
   void ReadFiniteElement(const Item& item, int modes_given, FlexibleSpec* flex);
   void ReadStiffnessAndDamping(const MapFields& fields, FlexibleSpec* flex);
+  // `modes: [k1, k2, ...]` (docs/model-format.md "Flexible bodies"): a per-mode vector or an
+  // N x N matrix of the flexible section may be given for the N chosen modes or for all
+  // mode_source_count_ mode-shape columns (then the chosen entries are taken).
+  bool ModalVector(const Item& item, const Dimension& dimension, const FlexibleSpec& flex,
+                   Eigen::VectorXd* value);
+  bool ModalMatrix(const Item& item, const Dimension& dimension, const FlexibleSpec& flex,
+                   Eigen::MatrixXd* value);
   void ReadGeometricStiffness(const Item& item, FlexibleSpec* flex);
   void ReadHinge(const Item& item, size_t index, HingeSpec* hinge);
   void ReadHingePoint(const Item& item, HingePointSpec* point);
@@ -354,6 +363,7 @@ class ModelReader {
                        std::array<CoordinateSpec, 6>* coordinates);
   void ReadCoordinate(const Item& item, int i, CoordinateSpec* coordinate);
   void ReadSpring(const Item& item, int i, SpringSpec* spring);
+  void ReadActuator(const Item& item, int i, ActuatorSpec* actuator);
   void ReadCommanded(const MapFields& f, const Item& item, int i, CommandedSpec* commanded);
   void ReadPrescribed(const Item& item, int i, TimeFunctionSpec* function);
 
@@ -364,6 +374,7 @@ class ModelReader {
 
   Reader r_;
   Diagnostics* diags_;
+  Eigen::Index mode_source_count_ = 0;  // mode-shape columns of the body being read (modes list)
   ModelSpec spec_;
   std::map<std::string, BodyInfo> body_info_;
   std::map<std::string, int> hinge_lines_;  // hinge name -> line of first use
@@ -437,6 +448,7 @@ ModelSpec ModelReader::Read(const std::string& text) {
   for (const std::string& key : EnvironmentSectionKeys()) top_keys.push_back(key);
   for (const std::string& key : ControllerSectionKeys()) top_keys.push_back(key);
   for (const std::string& key : GeometrySectionKeys()) top_keys.push_back(key);
+  for (const std::string& key : ForceElementSectionKeys()) top_keys.push_back(key);
   const MapFields top(&r_, root_item, top_keys, "the top level of the model file");
   if (const Item* name = top.Find("name")) {
     r_.String(*name, &spec_.name);
@@ -487,6 +499,7 @@ ModelSpec ModelReader::Read(const std::string& text) {
   }
   ReadEnvironmentSections(root, r_.file(), diags_, &spec_);  // model_file_environment.cc
   ReadControllerSection(root, r_.file(), diags_, &spec_.controllers);  // model_file_control.cc
+  ReadForceElementSection(root, r_.file(), diags_, &spec_);  // model_file_forces.cc
   if (const Item* layout = top.Find("layout"))  // model_file_geometry.cc
     ReadLayoutSection(*layout, spec_, r_.file(), diags_, &spec_.layout);
   return spec_;
@@ -697,7 +710,29 @@ void ModelReader::ReadFlexible(const Item& item, BodySpec* body) {
                     "flexible");
   if (!f.ok()) return;
   int modes_given = 0;
-  if (const Item* modes = f.Find("modes")) {
+  mode_source_count_ = 0;
+  const Item* modes_list = nullptr;
+  if (const Item* modes = f.Find("modes"); modes != nullptr && modes->node.IsSequence()) {
+    // modes: [k1, k2, ...], 1-based mode-shape columns, increasing
+    modes_list = modes;
+    for (size_t i = 0; i < modes->node.size(); ++i) {
+      const Item element = r_.Child(modes->node[i], modes->field + "[" + std::to_string(i) + "]");
+      int k = 0;
+      if (!r_.Integer(element, &k)) {
+        flex.mode_numbers.clear();
+        break;
+      }
+      if (k < 1 || (!flex.mode_numbers.empty() && k <= flex.mode_numbers.back())) {
+        r_.Error(element, "mode numbers must be 1-based and increasing, got " + element.node.Scalar(),
+                 "list the chosen mode-shape columns in ascending order, e.g. modes: [1, 2, 4]");
+        flex.mode_numbers.clear();
+        break;
+      }
+      flex.mode_numbers.push_back(k);
+    }
+    if (modes->node.size() == 0) r_.Error(*modes, "modes lists no mode", "remove the 'flexible' section for a rigid body");
+    modes_given = static_cast<int>(flex.mode_numbers.size());
+  } else if (modes != nullptr) {
     if (r_.Integer(*modes, &modes_given) && modes_given < 1) {
       r_.Error(*modes, "modes must be at least 1, got " + modes->node.Scalar(),
                "a body without modes is rigid: remove the 'flexible' section");
@@ -713,6 +748,11 @@ void ModelReader::ReadFlexible(const Item& item, BodySpec* body) {
   if (integrals == nullptr && fe == nullptr) {
     r_.Error(item, "flexible body has neither modal_integrals nor finite_element",
              "describe the flexibility by 'modal_integrals:' or 'finite_element:'");
+    return;
+  }
+  if (integrals != nullptr && modes_list != nullptr) {
+    r_.Error(*modes_list, "a list of modes chooses mode-shape columns of a finite_element body",
+             "with modal_integrals give the integrals of the chosen modes and 'modes: N'");
     return;
   }
   if (integrals != nullptr) {
@@ -736,9 +776,9 @@ void ModelReader::ReadFlexible(const Item& item, BodySpec* body) {
   if (const Item* g = f.Find("geometric_stiffness")) ReadGeometricStiffness(*g, &flex);
   if (const Item* initial = f.Find("initial")) {
     const MapFields fi(&r_, *initial, {"xi", "xi_dot"}, "initial modal state");
-    if (const Item* xi = fi.Find("xi")) r_.VectorOfSize(*xi, kDimensionless, n, &flex.xi0);
+    if (const Item* xi = fi.Find("xi")) ModalVector(*xi, kDimensionless, flex, &flex.xi0);
     if (const Item* xi_dot = fi.Find("xi_dot")) {
-      r_.VectorOfSize(*xi_dot, kDimensionless, n, &flex.xi_dot0);
+      ModalVector(*xi_dot, kDimensionless, flex, &flex.xi_dot0);
     }
   }
   body->flexible = flex;
@@ -861,7 +901,25 @@ void ModelReader::ReadFiniteElement(const Item& item, int modes_given, FlexibleS
     if (r_.Matrix(*shapes, kDimensionless, &m, &origin) && num_nodes > 0 &&
         r_.CheckShape(*shapes, m, dofs, std::max<Eigen::Index>(m.cols(), 1), origin,
                       "rows = " + why_dofs)) {
-      if (modes_given > m.cols()) {
+      const std::vector<int>& chosen = flex->mode_numbers;
+      if (!chosen.empty() && m.cols() != static_cast<Eigen::Index>(chosen.size()) &&
+          chosen.back() > m.cols()) {
+        r_.Error(*shapes,
+                 "modes lists mode " + std::to_string(chosen.back()) + " but mode_shapes has only " +
+                     std::to_string(m.cols()) + " columns" + origin,
+                 "list mode-shape columns 1.." + std::to_string(m.cols()));
+      } else if (!chosen.empty()) {
+        // Either all columns (take the chosen ones) or exactly the chosen ones (as written back).
+        if (order == "report") m = to_node_order_rows(m);
+        mode_source_count_ = m.cols();
+        if (m.cols() != static_cast<Eigen::Index>(chosen.size())) {
+          Eigen::MatrixXd picked(m.rows(), static_cast<Eigen::Index>(chosen.size()));
+          for (size_t j = 0; j < chosen.size(); ++j) picked.col(static_cast<Eigen::Index>(j)) = m.col(chosen[j] - 1);
+          m = picked;
+        }
+        fe.mode_shapes = m;
+        flex->num_modes = static_cast<int>(chosen.size());
+      } else if (modes_given > m.cols()) {
         r_.Error(*shapes,
                  "modes is " + std::to_string(modes_given) + " but mode_shapes has only " +
                      std::to_string(m.cols()) + " columns" + origin,
@@ -907,6 +965,52 @@ void ModelReader::ReadFiniteElement(const Item& item, int modes_given, FlexibleS
   }
 }
 
+bool ModelReader::ModalVector(const Item& item, const Dimension& dimension, const FlexibleSpec& flex,
+                              Eigen::VectorXd* value) {
+  const Eigen::Index n = flex.num_modes;
+  const Eigen::Index all = mode_source_count_;
+  if (flex.mode_numbers.empty() || all == n) return r_.VectorOfSize(item, dimension, static_cast<int>(n), value);
+  Eigen::VectorXd v;
+  if (!r_.Vector(item, dimension, &v)) return false;
+  if (v.size() == n) {
+    *value = v;
+    return true;
+  }
+  if (v.size() != all) {
+    r_.Error(item, "expected " + std::to_string(n) + " values (the listed modes) or " + std::to_string(all) +
+                       " (every mode-shape column), got " + std::to_string(v.size()),
+             "give one value per listed mode, or one per mode-shape column");
+    return false;
+  }
+  value->resize(n);
+  for (Eigen::Index j = 0; j < n; ++j) (*value)(j) = v(flex.mode_numbers[static_cast<size_t>(j)] - 1);
+  return true;
+}
+
+bool ModelReader::ModalMatrix(const Item& item, const Dimension& dimension, const FlexibleSpec& flex,
+                              Eigen::MatrixXd* value) {
+  const Eigen::Index n = flex.num_modes;
+  const Eigen::Index all = mode_source_count_;
+  const std::string why_nn = "N x N for N = " + std::to_string(n) + " modes";
+  if (flex.mode_numbers.empty() || all == n) return r_.MatrixOfShape(item, dimension, n, n, why_nn, value);
+  Eigen::MatrixXd m;
+  std::string origin;
+  if (!r_.Matrix(item, dimension, &m, &origin)) return false;
+  if (m.rows() == n && m.cols() == n) {
+    *value = m;
+    return true;
+  }
+  if (!r_.CheckShape(item, m, all, all, origin,
+                     "N x N for the " + std::to_string(n) + " listed modes, or " + std::to_string(all) + " x " +
+                         std::to_string(all) + " for every mode-shape column"))
+    return false;
+  value->resize(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j)
+      (*value)(i, j) = m(flex.mode_numbers[static_cast<size_t>(i)] - 1, flex.mode_numbers[static_cast<size_t>(j)] - 1);
+  return true;
+}
+
 void ModelReader::ReadStiffnessAndDamping(const MapFields& flex_fields, FlexibleSpec* flex) {
   const Eigen::Index n = flex->num_modes;
   const std::string why_nn = "N x N for N = " + std::to_string(n) + " modes";
@@ -924,7 +1028,7 @@ void ModelReader::ReadStiffnessAndDamping(const MapFields& flex_fields, Flexible
         r_.Error(*stiffness, "give exactly one of frequencies_hz, frequencies, diagonal, matrix");
       } else if (const Item* hz = f.Find("frequencies_hz")) {
         Eigen::VectorXd fr;
-        if (r_.VectorOfSize(*hz, kDimensionless, n, &fr)) {
+        if (ModalVector(*hz, kDimensionless, *flex, &fr)) {
           if (fr.minCoeff() < 0.0) {
             r_.Error(*hz, "frequencies must not be negative");
           } else {
@@ -934,7 +1038,7 @@ void ModelReader::ReadStiffnessAndDamping(const MapFields& flex_fields, Flexible
         }
       } else if (const Item* w = f.Find("frequencies")) {
         Eigen::VectorXd fr;
-        if (r_.VectorOfSize(*w, kAngularRate, n, &fr)) {
+        if (ModalVector(*w, kAngularRate, *flex, &fr)) {
           if (fr.minCoeff() < 0.0) {
             r_.Error(*w, "frequencies must not be negative");
           } else {
@@ -944,12 +1048,12 @@ void ModelReader::ReadStiffnessAndDamping(const MapFields& flex_fields, Flexible
         }
       } else if (const Item* d = f.Find("diagonal")) {
         Eigen::VectorXd k;
-        if (r_.VectorOfSize(*d, kDimensionless, n, &k)) {
+        if (ModalVector(*d, kDimensionless, *flex, &k)) {
           flex->stiffness = k.asDiagonal();
           if (k.minCoeff() >= 0.0) omega = k.cwiseSqrt();
         }
       } else if (const Item* m = f.Find("matrix")) {
-        if (r_.MatrixOfShape(*m, kDimensionless, n, n, why_nn, &flex->stiffness)) {
+        if (ModalMatrix(*m, kDimensionless, *flex, &flex->stiffness)) {
           const Eigen::MatrixXd& k = flex->stiffness;
           if (k.isDiagonal(0.0) && k.diagonal().minCoeff() >= 0.0) {
             omega = k.diagonal().cwiseSqrt();
@@ -968,7 +1072,7 @@ void ModelReader::ReadStiffnessAndDamping(const MapFields& flex_fields, Flexible
         r_.Error(*damping, "give exactly one of ratios, diagonal, matrix");
       } else if (const Item* ratios = f.Find("ratios")) {
         Eigen::VectorXd zeta;
-        if (r_.VectorOfSize(*ratios, kDimensionless, n, &zeta)) {
+        if (ModalVector(*ratios, kDimensionless, *flex, &zeta)) {
           if (zeta.minCoeff() < 0.0) {
             r_.Error(*ratios, "damping ratios must not be negative");
           } else if (!omega) {
@@ -985,9 +1089,9 @@ void ModelReader::ReadStiffnessAndDamping(const MapFields& flex_fields, Flexible
         }
       } else if (const Item* d = f.Find("diagonal")) {
         Eigen::VectorXd c;
-        if (r_.VectorOfSize(*d, kDimensionless, n, &c)) flex->damping = c.asDiagonal();
+        if (ModalVector(*d, kDimensionless, *flex, &c)) flex->damping = c.asDiagonal();
       } else if (const Item* m = f.Find("matrix")) {
-        r_.MatrixOfShape(*m, kDimensionless, n, n, why_nn, &flex->damping);
+        ModalMatrix(*m, kDimensionless, *flex, &flex->damping);
       }
     }
   }
@@ -1291,7 +1395,7 @@ void ModelReader::ReadCoordinate(const Item& item, int i, CoordinateSpec* coordi
   coordinate->loc = item.loc;
   const MapFields f(&r_, item,
                     {"mode", "initial", "rate", "spring", "prescribed", "command",
-                     "servo_time_constant", "rate_limit", "acceleration_limit"},
+                     "servo_time_constant", "rate_limit", "acceleration_limit", "actuator"},
                     std::string("coordinate ") + kHingeCoordinateNames[i]);
   if (!f.ok()) return;
   const Dimension dim = CoordinateDimension(i);
@@ -1348,6 +1452,7 @@ void ModelReader::ReadCoordinate(const Item& item, int i, CoordinateSpec* coordi
   if (coordinate->mode == CoordinateMode::kLocked && rate != nullptr && coordinate->rate != 0.0) {
     r_.Warning(*rate, "rate is ignored for a locked coordinate", "set 'mode: free' to use it");
   }
+  if (const Item* actuator = f.Find("actuator")) ReadActuator(*actuator, i, &coordinate->actuator);
   if (const Item* spring = f.Find("spring")) {
     ReadSpring(*spring, i, &coordinate->spring);
     if (coordinate->mode != CoordinateMode::kFree) {
@@ -1399,10 +1504,41 @@ void ModelReader::ReadCommanded(const MapFields& f, const Item& item, int i,
   }
 }
 
+// The torque (theta) or force (x, y, z) actuator of a free coordinate (docs/model-format.md
+// "Hinge actuators"): saturation and slew rate of the controller command
+// hinge.<h>.<coord>.torque / .force.
+void ModelReader::ReadActuator(const Item& item, int i, ActuatorSpec* actuator) {
+  actuator->loc = item.loc;
+  actuator->present = true;
+  const bool angle = IsAngleCoordinate(i);
+  const char* max_key = angle ? "max_torque" : "max_force";
+  const MapFields f(&r_, item, {max_key, "slew_rate", "time_constant"},
+                    std::string("actuator (") + (angle ? "torque" : "force") + " on " +
+                        kHingeCoordinateNames[i] + ")");
+  if (!f.ok()) return;
+  const Dimension force = GeneralizedForceDimension(i);
+  if (const Item* max = f.Find(max_key)) {
+    if (r_.Quantity(*max, force, &actuator->max) && !(actuator->max > 0.0))
+      r_.Error(*max, std::string(max_key) + " must be positive", "leave it out for no limit");
+  }
+  const Item* slew = f.Find("slew_rate");
+  if (slew != nullptr && r_.Quantity(*slew, force / kTime, &actuator->slew_rate) &&
+      !(actuator->slew_rate > 0.0))
+    r_.Error(*slew, "slew_rate must be positive", "leave it out for no rate limit");
+  if (const Item* tau = f.Find("time_constant")) {
+    if (r_.Quantity(*tau, kTime, &actuator->time_constant) && !(actuator->time_constant > 0.0))
+      r_.Error(*tau, "time_constant must be positive",
+               "the applied torque tracks the command with this time constant, e.g. 10 ms");
+    else if (slew == nullptr)
+      r_.Warning(*tau, "time_constant is used only with a slew_rate", "remove it, or add a slew_rate");
+  }
+}
+
 void ModelReader::ReadSpring(const Item& item, int i, SpringSpec* spring) {
   spring->loc = item.loc;
   spring->present = true;
-  const MapFields f(&r_, item, {"stiffness", "damping", "neutral", "table"}, "spring");
+  const MapFields f(&r_, item, {"stiffness", "damping", "neutral", "table", "damping_table"},
+                    "spring");
   if (!f.ok()) return;
   const bool angle = IsAngleCoordinate(i);
   const Item* stiffness = f.Find("stiffness");
@@ -1430,6 +1566,13 @@ void ModelReader::ReadSpring(const Item& item, int i, SpringSpec* spring) {
     }
   }
   if (neutral != nullptr) r_.Quantity(*neutral, CoordinateDimension(i), &spring->neutral);
+  if (const Item* dt = f.Find("damping_table")) {  // nonlinear damper: force at the rate
+    if (f.Find("damping") != nullptr)
+      r_.Error(*dt, "give either damping (linear) or damping_table (nonlinear), not both");
+    r_.Table(*dt, angle ? kAngularRate : kVelocity, GeneralizedForceDimension(i),
+             std::string(kHingeCoordinateNames[i]) + "_dot", &spring->damping_table_rate,
+             &spring->damping_table_force);
+  }
   if (table != nullptr) {
     r_.Table(*table, CoordinateDimension(i), GeneralizedForceDimension(i),
              kHingeCoordinateNames[i], &spring->table_x, &spring->table_force);
@@ -1443,7 +1586,7 @@ void ModelReader::ReadPrescribed(const Item& item, int i, TimeFunctionSpec* func
   function->loc = item.loc;
   const std::vector<std::string> all = {"type",  "value0",    "rate",       "coefficients",
                                         "offset", "amplitude", "frequency",  "phase",
-                                        "final_rate", "duration", "table"};
+                                        "final_rate", "duration", "table", "after_end"};
   const MapFields f(&r_, item, all, "prescribed");
   if (!f.ok()) return;
   const Item* type = f.Find("type");
@@ -1471,7 +1614,7 @@ void ModelReader::ReadPrescribed(const Item& item, int i, TimeFunctionSpec* func
     keys = {"value0", "final_rate", "duration"};
   } else {
     function->kind = TimeFunctionSpec::Kind::kTable;
-    keys = {"table"};
+    keys = {"table", "after_end"};
   }
   for (const std::string& key : f.keys()) {
     if (key == "type" || std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
@@ -1535,6 +1678,15 @@ void ModelReader::ReadPrescribed(const Item& item, int i, TimeFunctionSpec* func
         r_.Table(*t, kTime, dim, "t", &function->table_time, &function->table_value);
       } else {
         r_.Error(item, "table motion has no table", "add 'table: [[t0, value0], [t1, value1], ...]'");
+      }
+      if (const Item* a = f.Find("after_end")) {
+        std::string choice;
+        if (r_.Choice(*a, {"hold_value", "hold_rate", "error"}, &choice)) {
+          using AfterEnd = TimeFunctionSpec::AfterEnd;
+          function->after_end = choice == "hold_value" ? AfterEnd::kHoldValue
+                                : choice == "hold_rate" ? AfterEnd::kHoldRate
+                                                        : AfterEnd::kError;
+        }
       }
       break;
   }
@@ -1641,7 +1793,14 @@ void EmitBody(YAML::Emitter& out, const BodySpec& body, SideFiles* side,
   if (body.flexible) {
     const FlexibleSpec& flex = *body.flexible;
     out << YAML::Key << "flexible" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "modes" << YAML::Value << flex.num_modes;
+    if (!flex.mode_numbers.empty() && static_cast<int>(flex.mode_numbers.size()) == flex.num_modes) {
+      // the chosen columns; the matrices below hold just those modes (the reader accepts both)
+      out << YAML::Key << "modes" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (int k : flex.mode_numbers) out << k;
+      out << YAML::EndSeq;
+    } else {
+      out << YAML::Key << "modes" << YAML::Value << flex.num_modes;
+    }
     if (!fe) {
       const ModalIntegralsSpec& mi = flex.integrals;
       out << YAML::Key << "modal_integrals" << YAML::Value << YAML::BeginMap;
@@ -1726,18 +1885,7 @@ void EmitPoint(YAML::Emitter& out, const HingePointSpec& p) {
     EmitMatrix(out, p.R_BP0);
     out << YAML::EndMap;
   }
-  if (p.fe_node >= 0) {
-    out << YAML::Key << "fe_node" << YAML::Value << p.fe_node;
-  } else {
-    if (p.modal_translation.size() > 0) {
-      out << YAML::Key << "modal_translation" << YAML::Value;
-      EmitMatrix(out, p.modal_translation);
-    }
-    if (p.modal_rotation.size() > 0) {
-      out << YAML::Key << "modal_rotation" << YAML::Value;
-      EmitMatrix(out, p.modal_rotation);
-    }
-  }
+  EmitModalAttachment(out, p.fe_node, p.modal_translation, p.modal_rotation);
   out << YAML::EndMap;
 }
 
@@ -1747,7 +1895,17 @@ void EmitPrescribed(YAML::Emitter& out, const TimeFunctionSpec& f) {
   out << YAML::EndMap;
 }
 
-void EmitCoordinate(YAML::Emitter& out, const CoordinateSpec& c) {
+void EmitActuator(YAML::Emitter& out, const ActuatorSpec& a, bool angle) {
+  out << YAML::Key << "actuator" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  if (a.max != 0.0) EmitNumber(out, angle ? "max_torque" : "max_force", a.max);
+  if (a.slew_rate != 0.0) {
+    EmitNumber(out, "slew_rate", a.slew_rate);
+    if (a.time_constant != ActuatorSpec{}.time_constant) EmitNumber(out, "time_constant", a.time_constant);
+  }
+  out << YAML::EndMap;
+}
+
+void EmitCoordinate(YAML::Emitter& out, const CoordinateSpec& c, bool angle) {
   // Short entries on one line: {mode: free, rate: 0.5}. Zero initial values and rates are the
   // reader's defaults and are left out.
   const bool simple = !c.spring.present && c.mode != CoordinateMode::kPrescribed;
@@ -1780,6 +1938,7 @@ void EmitCoordinate(YAML::Emitter& out, const CoordinateSpec& c) {
       break;
     }
   }
+  if (c.actuator.present) EmitActuator(out, c.actuator, angle);
   if (c.spring.present) {
     const SpringSpec& s = c.spring;
     out << YAML::Key << "spring" << YAML::Value << YAML::BeginMap;
@@ -1790,14 +1949,20 @@ void EmitCoordinate(YAML::Emitter& out, const CoordinateSpec& c) {
       out << YAML::Key << "table" << YAML::Value;
       EmitTable(out, s.table_x, s.table_force);
     }
-    EmitNumber(out, "damping", s.damping);
+    if (s.damping_table_rate.empty()) {
+      EmitNumber(out, "damping", s.damping);
+    } else {
+      out << YAML::Key << "damping_table" << YAML::Value;
+      EmitTable(out, s.damping_table_rate, s.damping_table_force);
+    }
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
 }
 
 bool IsDefaultCoordinate(const CoordinateSpec& c) {
-  return c.mode == CoordinateMode::kLocked && c.initial == 0.0 && !c.spring.present;
+  return c.mode == CoordinateMode::kLocked && c.initial == 0.0 && !c.spring.present &&
+         !c.actuator.present;
 }
 
 void EmitHinge(YAML::Emitter& out, const HingeSpec& h) {
@@ -1816,7 +1981,7 @@ void EmitHinge(YAML::Emitter& out, const HingeSpec& h) {
     for (int i = 0; i < 6; ++i) {
       if (IsDefaultCoordinate(h.coordinates[i])) continue;
       out << YAML::Key << kHingeCoordinateNames[i] << YAML::Value;
-      EmitCoordinate(out, h.coordinates[i]);
+      EmitCoordinate(out, h.coordinates[i], i < 3);
     }
     out << YAML::EndMap;
   }
@@ -1854,6 +2019,7 @@ std::string FormatModel(const ModelSpec& spec, SideFiles* side, const std::strin
   for (const HingeSpec& hinge : spec.hinges) EmitHinge(out, hinge);
   out << YAML::EndSeq;
   EmitEnvironmentSections(spec, &out);  // sensors, loads, environment, wheels
+  EmitForceElementSection(spec, &out);  // model_file_forces.cc
   EmitControllerSection(spec.controllers, &out);
   EmitLayoutSection(spec.layout, &out);
   out << YAML::EndMap;
@@ -1861,67 +2027,8 @@ std::string FormatModel(const ModelSpec& spec, SideFiles* side, const std::strin
 }
 
 
-// Writes `text` to `path` atomically: temporary file in the same directory, fsync, rename.
-bool WriteFileAtomically(const std::string& path, const std::string& text, std::string* error) {
-  auto fail = [&](const std::string& message) {
-    if (error != nullptr) *error = message;
-    return false;
-  };
-  const std::filesystem::path target(path);
-  std::filesystem::path dir = target.parent_path();
-  if (dir.empty()) dir = ".";
-  std::string temp = (dir / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
-  const int fd = mkstemp(temp.data());
-  if (fd < 0) {
-    return fail("cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
-  }
-  // Keep the permissions of an existing file; otherwise the usual 0666 & ~umask.
-  struct stat existing {};
-  mode_t mode = 0;
-  if (stat(path.c_str(), &existing) == 0) {
-    mode = existing.st_mode & 07777;
-  } else {
-    const mode_t mask = umask(0);
-    umask(mask);
-    mode = 0666 & ~mask;
-  }
-  fchmod(fd, mode);
-  size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string message = std::strerror(errno);
-      ::close(fd);
-      ::unlink(temp.c_str());
-      return fail("cannot write " + temp + ": " + message);
-    }
-    written += static_cast<size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    const std::string message = std::strerror(errno);
-    ::close(fd);
-    ::unlink(temp.c_str());
-    return fail("cannot flush " + temp + ": " + message);
-  }
-  if (::close(fd) != 0) {
-    const std::string message = std::strerror(errno);
-    ::unlink(temp.c_str());
-    return fail("cannot close " + temp + ": " + message);
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const std::string message = std::strerror(errno);
-    ::unlink(temp.c_str());
-    return fail("cannot rename " + temp + " to " + path + ": " + message);
-  }
-  // Make the rename itself durable.
-  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dir_fd >= 0) {
-    ::fsync(dir_fd);
-    ::close(dir_fd);
-  }
-  return true;
-}
+// Files are written through io::WriteFileAtomically (core/io/atomic_file.h): temporary file in
+// the same directory, fsync, rename; the permissions of an existing file are kept.
 
 }  // namespace
 

@@ -805,18 +805,7 @@ void EmitEnvironmentSections(const ModelSpec& spec, YAML::Emitter* out_ptr) {
       if (s.euler_sequence)
         out << YAML::Key << "euler_sequence" << YAML::Value << YAML::DoubleQuoted
             << kinematics::ToString(*s.euler_sequence);
-      if (p.fe_node >= 0) {
-        out << YAML::Key << "fe_node" << YAML::Value << p.fe_node;
-      } else {
-        if (p.modal_translation.size() > 0) {
-          out << YAML::Key << "modal_translation" << YAML::Value;
-          EmitMatrix(out, p.modal_translation);
-        }
-        if (p.modal_rotation.size() > 0) {
-          out << YAML::Key << "modal_rotation" << YAML::Value;
-          EmitMatrix(out, p.modal_rotation);
-        }
-      }
+      EmitModalAttachment(out, p.fe_node, p.modal_translation, p.modal_rotation);
       out << YAML::EndMap;
     }
     out << YAML::EndSeq;

@@ -2,43 +2,45 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iomanip>
 
 namespace flexdyn::io {
 
-bool WriteResultsCsv(const integration::TimeHistory& history, const std::string& path,
-                     std::string* error) {
+bool OpenResultsFile(const std::string& path, AtomicFile* file, std::string* error) {
   const std::filesystem::path target(path);
   std::error_code ec;
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path(), ec);
-  const std::string temp = path + ".part";
-  {
-    std::ofstream out(temp);
-    if (!out) {
-      if (error) *error = "cannot write '" + temp + "'";
-      return false;
+  if (target.has_parent_path() && !std::filesystem::exists(target.parent_path(), ec))
+    std::filesystem::create_directories(target.parent_path(), ec);
+  return file->Open(path, error);
+}
+
+bool WriteResultsCsv(const integration::TimeHistory& history, AtomicFile* file,
+                     std::string* error) {
+  const std::vector<std::string>& columns = history.columns();
+  std::string line;
+  for (size_t i = 0; i < columns.size(); ++i) line += (i ? "," : "") + columns[i];
+  line += "\n";
+  file->Write(line);
+  const Eigen::MatrixXd rows = history.Snapshot();
+  char number[32];
+  for (int r = 0; r < rows.rows(); ++r) {
+    line.clear();
+    for (int c = 0; c < rows.cols(); ++c) {
+      // %.17g: the round-trip format (as std::setprecision(17) before).
+      std::snprintf(number, sizeof(number), "%.17g", rows(r, c));
+      if (c) line += ',';
+      line += number;
     }
-    const std::vector<std::string>& columns = history.columns();
-    for (size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
-    out << "\n" << std::setprecision(17);
-    const Eigen::MatrixXd rows = history.Snapshot();
-    for (int r = 0; r < rows.rows(); ++r) {
-      for (int c = 0; c < rows.cols(); ++c) out << (c ? "," : "") << rows(r, c);
-      out << "\n";
-    }
-    out.flush();
-    if (!out) {
-      if (error) *error = "write error on '" + temp + "'";
-      return false;
-    }
+    line += '\n';
+    if (!file->Write(line)) break;  // the error is reported by Commit
   }
-  std::filesystem::rename(temp, target, ec);
-  if (ec) {
-    if (error) *error = "cannot rename '" + temp + "' to '" + path + "': " + ec.message();
-    return false;
-  }
-  return true;
+  return file->Commit(error);
+}
+
+bool WriteResultsCsv(const integration::TimeHistory& history, const std::string& path,
+                     std::string* error) {
+  AtomicFile file;
+  if (!OpenResultsFile(path, &file, error)) return false;
+  return WriteResultsCsv(history, &file, error);
 }
 
 }  // namespace flexdyn::io

@@ -310,6 +310,42 @@ std::vector<FieldDescriptor> CoordinateFields(int k) {
                              "the rate command is clamped to +-rate_limit; 0 = none"));
   fields.push_back(commanded("acceleration_limit", "Acceleration limit", rate_dim / kTime,
                              &CommandedSpec::acceleration_limit, "the target acceleration is clamped; 0 = none"));
+  // The torque/force actuator of a free coordinate (docs/model-format.md "Hinge actuators").
+  auto actuator = [&](const std::string& key, const std::string& label, Dimension dim,
+                      double ActuatorSpec::*member, const std::string& help) {
+    FieldDescriptor f = Quantity(base + "actuator." + key, label, dim, nullptr, help);
+    f.get = [k, member](const S& s, int i) {
+      return FieldValue(s.hinges[i].coordinates[k].actuator.*member);
+    };
+    f.set = [k, member](S* s, int i, const FieldValue& v) {
+      ActuatorSpec& a = s->hinges[i].coordinates[k].actuator;
+      a.*member = std::get<double>(v);
+      a.present = a.max != 0.0 || a.slew_rate != 0.0;
+    };
+    f.min = 0.0;
+    f.applies = [coord](const S& s, int i) { return coord(s, i).mode == CoordinateMode::kFree; };
+    return f;
+  };
+  const Dimension force_dim = angle ? kTorque : kForce;
+  fields.push_back(actuator(angle ? "max_torque" : "max_force", angle ? "Max torque" : "Max force",
+                            force_dim, &ActuatorSpec::max,
+                            "the controller command hinge.<h>." + name + (angle ? ".torque" : ".force") +
+                                " is clamped to +-max; 0 = none"));
+  fields.push_back(actuator("slew_rate", "Slew rate", force_dim / kTime, &ActuatorSpec::slew_rate,
+                            "rate limit of the applied torque/force (a first-order actuator state); "
+                            "0 = none"));
+  FieldDescriptor tau = actuator("time_constant", "Actuator time constant", kTime,
+                                 &ActuatorSpec::time_constant,
+                                 "with a slew rate: time constant of the applied torque's tracking");
+  tau.min = 0.0;
+  tau.min_exclusive = true;
+  tau.set = [k](S* s, int i, const FieldValue& v) {
+    s->hinges[i].coordinates[k].actuator.time_constant = std::get<double>(v);
+  };
+  tau.applies = [coord](const S& s, int i) {
+    return coord(s, i).mode == CoordinateMode::kFree && coord(s, i).actuator.slew_rate > 0.0;
+  };
+  fields.push_back(tau);
   for (FieldDescriptor& f : fields) f.group = name;
   return fields;
 }

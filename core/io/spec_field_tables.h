@@ -28,5 +28,7 @@ std::vector<FieldDescriptor> MakeLoadFields();
 std::vector<FieldDescriptor> MakeControllerFields();
 std::vector<FieldDescriptor> MakeControllerBlockFields();
 std::vector<FieldDescriptor> MakeThermalFields();
+/// core/io/spec_field_tables_forces.cc: force_elements (springs, tethers, bushings).
+std::vector<FieldDescriptor> MakeForceElementFields();
 
 }  // namespace flexdyn::io

@@ -55,6 +55,7 @@ std::string SectionKey(SpecSection section) {
     case SpecSection::kSurface: return "surfaces";
     case SpecSection::kControllerBlock: return "blocks";
     case SpecSection::kThermal: return "thermal";
+    case SpecSection::kForceElement: return "force_elements";
   }
   return "";
 }
@@ -69,6 +70,7 @@ int SectionSize(const ModelSpec& spec, SpecSection section) {
     case SpecSection::kController: return static_cast<int>(spec.controllers.size());
     case SpecSection::kSurface: return static_cast<int>(spec.surfaces.size());
     case SpecSection::kThermal: return static_cast<int>(spec.thermal.size());
+    case SpecSection::kForceElement: return static_cast<int>(spec.force_elements.size());
     case SpecSection::kControllerBlock: {
       int n = 0;
       for (const control::ControllerSpec& c : spec.controllers) n += static_cast<int>(c.blocks.size());
@@ -95,6 +97,7 @@ std::string ItemName(const ModelSpec& spec, const SpecItem& item) {
     case SpecSection::kController: return spec.controllers[i].name;
     case SpecSection::kSurface: return spec.surfaces[i].name;
     case SpecSection::kThermal: return "";  // unnamed: ItemPath numbers it
+    case SpecSection::kForceElement: return spec.force_elements[i].name;
     case SpecSection::kControllerBlock: {
       const auto [c, b] = ControllerBlockOf(spec, i);
       return spec.controllers[c].blocks[b].name;
@@ -126,7 +129,8 @@ bool ResolveFieldPath(const ModelSpec& spec, const std::string& path, SpecItem* 
   static const SpecSection kSections[] = {
       SpecSection::kSimulation, SpecSection::kEnvironment, SpecSection::kBody,
       SpecSection::kHinge, SpecSection::kSensor, SpecSection::kWheel, SpecSection::kLoad,
-      SpecSection::kController, SpecSection::kSurface, SpecSection::kThermal};
+      SpecSection::kController, SpecSection::kSurface, SpecSection::kThermal,
+      SpecSection::kForceElement};
   for (SpecSection section : kSections) {
     const std::string head = SectionKey(section);
     if (path.compare(0, head.size(), head) != 0) continue;
@@ -197,6 +201,7 @@ const std::vector<FieldDescriptor>& SectionFields(SpecSection section) {
   static const std::vector<FieldDescriptor> kSurface = MakeSurfaceFields();
   static const std::vector<FieldDescriptor> kBlock = MakeControllerBlockFields();
   static const std::vector<FieldDescriptor> kThermal = MakeThermalFields();
+  static const std::vector<FieldDescriptor> kForceElement = MakeForceElementFields();
   switch (section) {
     case SpecSection::kModel: return kModel;
     case SpecSection::kSimulation: return kSimulation;
@@ -211,6 +216,7 @@ const std::vector<FieldDescriptor>& SectionFields(SpecSection section) {
     case SpecSection::kSurface: return kSurface;
     case SpecSection::kControllerBlock: return kBlock;
     case SpecSection::kThermal: return kThermal;
+    case SpecSection::kForceElement: return kForceElement;
   }
   return kModel;
 }

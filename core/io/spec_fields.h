@@ -34,6 +34,7 @@ enum class SpecSection {
   /// One block of controllers[c].blocks, numbered over all controllers in order (like kGeometry).
   kControllerBlock,
   kThermal,      ///< thermal[i] (no names: the path is "thermal[0]")
+  kForceElement, ///< force_elements[i]
 };
 
 /// One item of a spec: a section and, for the lists, the 0-based index (-1 for singletons).

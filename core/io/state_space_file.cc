@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -60,16 +61,103 @@ bool ReadNameFile(const std::string& path, std::vector<std::string>* names, Diag
   return true;
 }
 
-// Checks dimensions and names after reading; C and D default to I and 0.
-bool FinishStateSpace(const std::string& what, bool have_C, bool have_D, linear::StateSpace* sys,
-                      Diagnostics* diagnostics) {
-  const Eigen::Index n = sys->A.rows();
-  if (!have_C) sys->C = Eigen::MatrixXd::Identity(n, n);
-  if (!have_D) sys->D = Eigen::MatrixXd::Zero(sys->C.rows(), sys->B.cols());
-  // An empty B/C/D text means "no inputs/outputs".
-  if (sys->B.size() == 0) sys->B.resize(n, sys->B.cols());
-  if (sys->C.size() == 0) sys->C.resize(sys->C.rows(), n);
-  if (sys->D.size() == 0) sys->D.resize(sys->C.rows(), sys->B.cols());
+std::string DimsText(long rows, long cols) { return std::to_string(rows) + " x " + std::to_string(cols); }
+
+// The size of one of A, B, C, D as read (or declared in a MAT-file, before its data are read).
+// A 0 x 0 matrix (an empty text file, JSON [], MATLAB []) stands for "no inputs"/"no outputs".
+struct Shape {
+  bool given = false;
+  long rows = 0, cols = 0;
+  SourceLoc where;  // the file (and line) it came from
+};
+
+// Checks A, B, C, D against each other and the name lists (count -1: no list given) before any
+// matrix is used, and resolves the defaults: C = I and D = 0 when not given, B n x 0 and C 0 x n
+// when given empty. Every diagnostic names the file and the matrix (or name list).
+bool CheckShapes(std::array<Shape, 4>* shapes, const std::array<long, 3>& name_counts,
+                 const std::array<SourceLoc, 3>& name_where, Diagnostics* diagnostics) {
+  const char* letters[4] = {"A", "B", "C", "D"};
+  const char* name_keys[3] = {"state_names", "input_names", "output_names"};
+  Shape& A = (*shapes)[0];
+  Shape& B = (*shapes)[1];
+  Shape& C = (*shapes)[2];
+  Shape& D = (*shapes)[3];
+  auto error = [&](int k, const std::string& message, const std::string& hint) {
+    diagnostics->Error((*shapes)[k].where, letters[k], message, hint);
+    return false;
+  };
+  const char* hint = "A is n x n, B n x m, C p x n, D p x m (n states, m inputs, p outputs)";
+  if (A.rows != A.cols) return error(0, "A is " + DimsText(A.rows, A.cols) + ": it must be square", hint);
+  const long n = A.rows;
+  const std::string a_is = ", but A is " + DimsText(n, n);
+  auto empty = [](const Shape& s) { return s.given && s.rows == 0 && s.cols == 0; };
+  // B: m inputs; empty means none (or the input_names count, which then needs a B)
+  if (empty(B)) {
+    if (n > 0 && name_counts[1] > 0) {
+      return error(1, "B is empty, but input_names lists " + std::to_string(name_counts[1]) +
+                          " inputs: B must be " + DimsText(n, name_counts[1]), hint);
+    }
+    B.rows = n;
+  } else if (B.rows != n) {
+    return error(1, "B is " + DimsText(B.rows, B.cols) + a_is + ": B must have " +
+                        std::to_string(n) + " rows (one per state)", hint);
+  }
+  const long m = B.cols;
+  // C: p outputs; not given: C = I (every state an output)
+  if (!C.given) {
+    C.rows = n;
+    C.cols = n;
+  } else if (empty(C)) {
+    if (n > 0 && name_counts[2] > 0) {
+      return error(2, "C is empty, but output_names lists " + std::to_string(name_counts[2]) +
+                          " outputs: C must be " + DimsText(name_counts[2], n), hint);
+    }
+    C.cols = n;
+  } else if (C.cols != n) {
+    return error(2, "C is " + DimsText(C.rows, C.cols) + a_is + ": C must have " +
+                        std::to_string(n) + " columns (one per state)", hint);
+  }
+  const long p = C.rows;
+  const std::string want_d = DimsText(p, m) + " (C has " + std::to_string(p) + " rows, B " +
+                             std::to_string(m) + " columns)";
+  if (!D.given) {
+    D.rows = p;
+    D.cols = m;
+  } else if (empty(D)) {
+    if (p * m > 0) {
+      return error(3, "D is empty: it must be " + want_d,
+                   "leave D out for D = 0; an empty D file or [] is not a zero matrix");
+    }
+    D.rows = p;
+    D.cols = m;
+  } else if (D.rows != p || D.cols != m) {
+    return error(3, "D is " + DimsText(D.rows, D.cols) + ": it must be " + want_d, hint);
+  }
+  const long counts[3] = {n, m, p};
+  const char* kinds[3] = {"states", "inputs", "outputs"};
+  bool ok = true;
+  for (int k = 0; k < 3; ++k) {
+    if (name_counts[k] > 0 && name_counts[k] != counts[k]) {
+      diagnostics->Error(name_where[k], name_keys[k],
+                         std::to_string(name_counts[k]) + " names for " + std::to_string(counts[k]) +
+                             " " + kinds[k], "one name per " + std::string(kinds[k]).substr(0, std::string(kinds[k]).size() - 1));
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+// Sizes the matrices as the checked shapes say (filling defaults), adds default names and checks
+// the values (finite).
+bool FinishStateSpace(const std::string& what, const std::array<Shape, 4>& shapes,
+                      linear::StateSpace* sys, Diagnostics* diagnostics) {
+  Eigen::MatrixXd* mats[4] = {&sys->A, &sys->B, &sys->C, &sys->D};
+  for (int k = 1; k < 4; ++k) {
+    const Shape& s = shapes[k];
+    if (mats[k]->rows() == s.rows && mats[k]->cols() == s.cols) continue;
+    *mats[k] = k == 2 && !s.given ? Eigen::MatrixXd::Identity(s.rows, s.cols).eval()
+                                  : Eigen::MatrixXd::Zero(s.rows, s.cols).eval();
+  }
   linear::FillDefaultNames(sys);
   try {
     linear::ValidateStateSpace(*sys, what);
@@ -81,295 +169,8 @@ bool FinishStateSpace(const std::string& what, bool have_C, bool have_D, linear:
   return true;
 }
 
-// ---------------------------------------------------------------- MAT-file (Level 5) constants
-enum MiType : uint32_t {
-  miINT8 = 1, miUINT8 = 2, miINT16 = 3, miUINT16 = 4, miINT32 = 5, miUINT32 = 6, miSINGLE = 7,
-  miDOUBLE = 9, miINT64 = 12, miUINT64 = 13, miMATRIX = 14, miCOMPRESSED = 15, miUTF8 = 16,
-  miUTF16 = 17, miUTF32 = 18,
-};
-enum MxClass : uint32_t {
-  mxCELL = 1, mxSTRUCT = 2, mxOBJECT = 3, mxCHAR = 4, mxSPARSE = 5, mxDOUBLE = 6, mxSINGLE = 7,
-  mxINT8 = 8, mxUINT8 = 9, mxINT16 = 10, mxUINT16 = 11, mxINT32 = 12, mxUINT32 = 13, mxINT64 = 14,
-  mxUINT64 = 15,
-};
-
-class MatParseError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-struct Element {
-  uint32_t type = 0;
-  size_t data = 0;    // offset of the data
-  size_t nbytes = 0;  // data length
-  size_t next = 0;    // offset of the next element
-};
-
-class MatReader {
- public:
-  MatReader(const std::string& bytes, bool swap) : b_(bytes), swap_(swap) {}
-
-  uint32_t U32(size_t at) const {
-    Need(at, 4);
-    uint32_t v;
-    std::memcpy(&v, b_.data() + at, 4);
-    return swap_ ? __builtin_bswap32(v) : v;
-  }
-
-  Element ReadElement(size_t at, size_t end) const {
-    Element e;
-    const uint32_t first = U32(at);
-    if ((first >> 16) != 0) {  // small data element: 4-byte tag, 4 bytes of data
-      e.type = first & 0xFFFF;
-      e.nbytes = first >> 16;
-      e.data = at + 4;
-      e.next = at + 8;
-      if (e.nbytes > 4) throw MatParseError("corrupt small data element");
-    } else {
-      e.type = first;
-      e.nbytes = U32(at + 4);
-      e.data = at + 8;
-      const size_t padded = e.type == miCOMPRESSED ? e.nbytes : (e.nbytes + 7) / 8 * 8;
-      e.next = e.data + padded;
-    }
-    if (e.data + e.nbytes > end) throw MatParseError("data element runs past the end of its parent");
-    return e;
-  }
-
-  std::vector<double> Numbers(const Element& e) const {
-    const size_t size = TypeSize(e.type);
-    if (size == 0) throw MatParseError("unsupported numeric data type " + std::to_string(e.type));
-    const size_t count = e.nbytes / size;
-    std::vector<double> out(count);
-    for (size_t i = 0; i < count; ++i) out[i] = Number(e.type, e.data + i * size);
-    return out;
-  }
-
-  std::vector<uint32_t> CharCodes(const Element& e) const {
-    std::vector<uint32_t> out;
-    if (e.type == miUTF8 || e.type == miUINT8 || e.type == miINT8) {
-      for (size_t i = 0; i < e.nbytes; ++i) out.push_back(static_cast<unsigned char>(b_[e.data + i]));
-    } else if (e.type == miUTF16 || e.type == miUINT16) {
-      for (size_t i = 0; i + 2 <= e.nbytes; i += 2) {
-        out.push_back(static_cast<uint32_t>(Number(miUINT16, e.data + i)));
-      }
-    } else if (e.type == miUTF32 || e.type == miUINT32 || e.type == miINT32) {
-      for (size_t i = 0; i + 4 <= e.nbytes; i += 4) out.push_back(U32(e.data + i));
-    } else {
-      throw MatParseError("unsupported character data type " + std::to_string(e.type));
-    }
-    return out;
-  }
-
-  std::string Text(const Element& e) const { return b_.substr(e.data, e.nbytes); }
-
-  // Parses a miMATRIX element's content.
-  void Matrix(const Element& m, std::string* name, MatVariable* var) const {
-    const size_t end = m.data + m.nbytes;
-    Element flags = ReadElement(m.data, end);
-    if (flags.type != miUINT32 || flags.nbytes < 8) throw MatParseError("missing array flags");
-    const uint32_t fw = U32(flags.data);
-    const uint32_t cls = fw & 0xFF;
-    const bool complex = (fw & 0x0800) != 0;
-    Element dims_el = ReadElement(flags.next, end);
-    const std::vector<double> dims = Numbers(dims_el);
-    Element name_el = ReadElement(dims_el.next, end);
-    *name = Text(name_el);
-    long numel = 1;
-    for (double d : dims) numel *= static_cast<long>(d);
-    const long rows = dims.size() > 0 ? static_cast<long>(dims[0]) : 0;
-    long cols = 1;
-    for (size_t i = 1; i < dims.size(); ++i) cols *= static_cast<long>(dims[i]);
-    if (dims.size() > 2) {
-      for (size_t i = 2; i < dims.size(); ++i) {
-        if (dims[i] != 1.0) {
-          var->kind = MatVariable::Kind::kOther;
-          var->note = "an array with more than 2 dimensions";
-          return;
-        }
-      }
-    }
-    size_t at = name_el.next;
-    if (cls == mxCHAR) {
-      var->kind = MatVariable::Kind::kChar;
-      if (numel == 0) return;
-      const Element data = ReadElement(at, end);
-      const std::vector<uint32_t> codes = CharCodes(data);
-      if (static_cast<long>(codes.size()) < numel) {
-        // UTF-8 text may be shorter than numel only for non-ASCII; treat as one string row
-        std::string s;
-        for (uint32_t c : codes) s.push_back(c < 128 ? static_cast<char>(c) : '?');
-        var->strings.push_back(Trim(s));
-        return;
-      }
-      for (long r = 0; r < rows; ++r) {
-        std::string s;
-        for (long c = 0; c < cols; ++c) {
-          const uint32_t code = codes[static_cast<size_t>(c * rows + r)];
-          s.push_back(code < 128 ? static_cast<char>(code) : '?');
-        }
-        const size_t e = s.find_last_not_of(" \0", std::string::npos, 2);
-        var->strings.push_back(e == std::string::npos ? "" : s.substr(0, e + 1));
-      }
-      return;
-    }
-    if (cls == mxCELL) {
-      var->kind = MatVariable::Kind::kCell;
-      for (long i = 0; i < numel; ++i) {
-        const Element cell = ReadElement(at, end);
-        at = cell.next;
-        if (cell.type != miMATRIX) throw MatParseError("cell element is not a matrix");
-        std::string cell_name;
-        MatVariable inner;
-        Matrix(cell, &cell_name, &inner);
-        if (inner.kind == MatVariable::Kind::kChar) {
-          var->strings.push_back(inner.strings.empty() ? "" : inner.strings.front());
-        } else {
-          var->kind = MatVariable::Kind::kOther;
-          var->note = "a cell array that does not hold only strings";
-          return;
-        }
-      }
-      return;
-    }
-    if (cls == mxSTRUCT || cls == mxOBJECT || cls == mxSPARSE || cls < mxCELL || cls > mxUINT64) {
-      var->kind = MatVariable::Kind::kOther;
-      var->note = cls == mxSPARSE ? "a sparse matrix (store it with full())"
-                                  : cls == mxSTRUCT ? "a struct" : "an unsupported class";
-      return;
-    }
-    if (complex) {
-      var->kind = MatVariable::Kind::kOther;
-      var->note = "a complex matrix";
-      return;
-    }
-    var->kind = MatVariable::Kind::kNumeric;
-    var->value.resize(rows, cols);
-    if (numel == 0) return;
-    const Element re = ReadElement(at, end);
-    const std::vector<double> values = Numbers(re);
-    if (static_cast<long>(values.size()) != numel) {
-      throw MatParseError("variable '" + *name + "' holds " + std::to_string(values.size()) +
-                          " numbers for " + std::to_string(numel) + " entries");
-    }
-    for (long c = 0; c < cols; ++c) {
-      for (long r = 0; r < rows; ++r) var->value(r, c) = values[static_cast<size_t>(c * rows + r)];
-    }
-  }
-
- private:
-  void Need(size_t at, size_t n) const {
-    if (at + n > b_.size()) throw MatParseError("file ends in the middle of a data element");
-  }
-  static size_t TypeSize(uint32_t t) {
-    switch (t) {
-      case miINT8: case miUINT8: return 1;
-      case miINT16: case miUINT16: return 2;
-      case miINT32: case miUINT32: case miSINGLE: return 4;
-      case miDOUBLE: case miINT64: case miUINT64: return 8;
-      default: return 0;
-    }
-  }
-  template <typename T>
-  T Raw(size_t at) const {
-    Need(at, sizeof(T));
-    unsigned char buf[sizeof(T)];
-    std::memcpy(buf, b_.data() + at, sizeof(T));
-    if (swap_) {
-      for (size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(buf[i], buf[sizeof(T) - 1 - i]);
-    }
-    T v;
-    std::memcpy(&v, buf, sizeof(T));
-    return v;
-  }
-  double Number(uint32_t t, size_t at) const {
-    switch (t) {
-      case miINT8: return Raw<int8_t>(at);
-      case miUINT8: return Raw<uint8_t>(at);
-      case miINT16: return Raw<int16_t>(at);
-      case miUINT16: return Raw<uint16_t>(at);
-      case miINT32: return Raw<int32_t>(at);
-      case miUINT32: return Raw<uint32_t>(at);
-      case miSINGLE: return Raw<float>(at);
-      case miDOUBLE: return Raw<double>(at);
-      case miINT64: return static_cast<double>(Raw<int64_t>(at));
-      case miUINT64: return static_cast<double>(Raw<uint64_t>(at));
-      default: throw MatParseError("unsupported numeric data type");
-    }
-  }
-  const std::string& b_;
-  bool swap_;
-};
-
-void PutU32(std::string* out, uint32_t v) { out->append(reinterpret_cast<const char*>(&v), 4); }
-void PutI32(std::string* out, int32_t v) { out->append(reinterpret_cast<const char*>(&v), 4); }
-void Pad8(std::string* out) {
-  while (out->size() % 8 != 0) out->push_back('\0');
-}
-
-// A miMATRIX element (little-endian, as the machine writes it; the header says "IM").
-std::string MatrixElement(const std::string& name, uint32_t cls, long rows, long cols,
-                          uint32_t data_type, const std::string& data) {
-  std::string body;
-  PutU32(&body, miUINT32);
-  PutU32(&body, 8);
-  PutU32(&body, cls);
-  PutU32(&body, 0);
-  PutU32(&body, miINT32);
-  PutU32(&body, 8);
-  PutI32(&body, static_cast<int32_t>(rows));
-  PutI32(&body, static_cast<int32_t>(cols));
-  if (!name.empty() && name.size() <= 4) {
-    PutU32(&body, (static_cast<uint32_t>(name.size()) << 16) | miINT8);
-    std::string padded = name;
-    padded.resize(4, '\0');
-    body += padded;
-  } else {
-    PutU32(&body, miINT8);
-    PutU32(&body, static_cast<uint32_t>(name.size()));
-    body += name;
-    Pad8(&body);
-  }
-  PutU32(&body, data_type);
-  PutU32(&body, static_cast<uint32_t>(data.size()));
-  body += data;
-  Pad8(&body);
-  std::string out;
-  PutU32(&out, miMATRIX);
-  PutU32(&out, static_cast<uint32_t>(body.size()));
-  return out + body;
-}
-
-std::string DoubleMatrixElement(const std::string& name, const Eigen::MatrixXd& M) {
-  std::string data;
-  for (Eigen::Index c = 0; c < M.cols(); ++c) {
-    for (Eigen::Index r = 0; r < M.rows(); ++r) {
-      const double v = M(r, c);
-      data.append(reinterpret_cast<const char*>(&v), 8);
-    }
-  }
-  return MatrixElement(name, mxDOUBLE, M.rows(), M.cols(), miDOUBLE, data);
-}
-
-std::string CharMatrixElement(const std::string& name, const std::vector<std::string>& rows) {
-  size_t width = 0;
-  for (const std::string& s : rows) width = std::max(width, s.size());
-  std::string data;
-  for (size_t c = 0; c < width; ++c) {
-    for (const std::string& s : rows) {
-      const uint16_t code = c < s.size() ? static_cast<unsigned char>(s[c]) : ' ';
-      data.append(reinterpret_cast<const char*>(&code), 2);
-    }
-  }
-  const long nrows = width == 0 ? 0 : static_cast<long>(rows.size());
-  return MatrixElement(name, mxCHAR, nrows, static_cast<long>(width), miUINT16, data);
-}
-
-bool IsLittleEndianMachine() {
-  const uint16_t v = 1;
-  unsigned char c;
-  std::memcpy(&c, &v, 1);
-  return c == 1;
+Shape ShapeOf(const Eigen::MatrixXd& M, bool given, const SourceLoc& where) {
+  return Shape{given, static_cast<long>(M.rows()), static_cast<long>(M.cols()), where};
 }
 
 std::vector<std::string> JsonNames(const YAML::Node& node, const std::string& key,
@@ -383,7 +184,17 @@ std::vector<std::string> JsonNames(const YAML::Node& node, const std::string& ke
     *ok = false;
     return out;
   }
-  for (const YAML::Node& e : n) out.push_back(e.as<std::string>());
+  for (size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node e = n[i];
+    if (!e.IsScalar()) {
+      diagnostics->Error(SourceLoc{path, e.Mark().line + 1, e.Mark().column + 1}, key,
+                         "name " + std::to_string(i + 1) + " is not a string",
+                         "a name list is [\"x1\", \"x2\", ...]");
+      *ok = false;
+      return {};
+    }
+    out.push_back(e.Scalar());
+  }
   return out;
 }
 
@@ -479,17 +290,24 @@ bool ReadStateSpaceText(const std::string& prefix, linear::StateSpace* sys, Diag
     have[k] = true;
   }
   if (!ok) return false;
-  // B, C, D given as empty files: sizes follow from A
-  if (sys->B.size() == 0) sys->B.resize(sys->A.rows(), 0);
-  if (have[2] && sys->C.size() == 0) sys->C.resize(0, sys->A.rows());
   const char* name_files[3] = {"_states.txt", "_inputs.txt", "_outputs.txt"};
   std::vector<std::string>* name_lists[3] = {&sys->state_names, &sys->input_names, &sys->output_names};
+  std::array<long, 3> name_counts = {-1, -1, -1};
+  std::array<SourceLoc, 3> name_where;
   for (int k = 0; k < 3; ++k) {
     const std::string path = prefix + name_files[k];
-    if (FileExists(path) && !ReadNameFile(path, name_lists[k], diagnostics)) ok = false;
+    name_where[k] = SourceLoc{path, 0, 0};
+    if (!FileExists(path)) continue;
+    if (!ReadNameFile(path, name_lists[k], diagnostics)) ok = false;
+    name_counts[k] = static_cast<long>(name_lists[k]->size());
   }
   if (!ok) return false;
-  return FinishStateSpace(prefix + "_*.txt", have[2], have[3], sys, diagnostics);
+  std::array<Shape, 4> shapes;
+  for (int k = 0; k < 4; ++k) {
+    shapes[k] = ShapeOf(*mats[k], have[k], SourceLoc{prefix + "_" + letters[k] + ".txt", 0, 0});
+  }
+  if (!CheckShapes(&shapes, name_counts, name_where, diagnostics)) return false;
+  return FinishStateSpace(prefix + "_*.txt", shapes, sys, diagnostics);
 }
 
 void WriteStateSpaceText(const std::string& prefix, const linear::StateSpace& sys) {
@@ -520,135 +338,73 @@ void WriteStateSpaceText(const std::string& prefix, const linear::StateSpace& sy
   }
 }
 
-bool ReadMatFile(const std::string& path, std::map<std::string, MatVariable>* variables,
-                 Diagnostics* diagnostics) {
-  variables->clear();
-  std::string bytes;
-  if (!ReadWholeFile(path, &bytes)) {
-    diagnostics->Error(SourceLoc{path, 0, 0}, "", "cannot open the MAT-file");
-    return false;
-  }
-  if (bytes.size() < 128) {
-    diagnostics->Error(SourceLoc{path, 0, 0}, "", "not a MATLAB Level 5 MAT-file (shorter than its header)",
-                       "save it with Octave 'save -v6', SciPy savemat or MATLAB 'save -v6'");
-    return false;
-  }
-  const char e0 = bytes[126];
-  const char e1 = bytes[127];
-  bool file_little;
-  if (e0 == 'I' && e1 == 'M') {
-    file_little = true;
-  } else if (e0 == 'M' && e1 == 'I') {
-    file_little = false;
-  } else {
-    const bool v73 = bytes.compare(0, 10, "MATLAB 7.3") == 0 || bytes.compare(1, 3, "HDF") == 0;
-    diagnostics->Error(SourceLoc{path, 0, 0}, "",
-                       v73 ? "this is a MATLAB v7.3 (HDF5) MAT-file, which is not supported"
-                           : "not a MATLAB Level 5 MAT-file (no endian indicator)",
-                       "save it with Octave 'save -v6', SciPy savemat or MATLAB 'save -v6'");
-    return false;
-  }
-  const bool swap = file_little != IsLittleEndianMachine();
-  const MatReader reader(bytes, swap);
-  size_t at = 128;
-  try {
-    while (at + 8 <= bytes.size()) {
-      const Element e = reader.ReadElement(at, bytes.size());
-      at = e.next;
-      if (e.type == miCOMPRESSED) {
-        diagnostics->Error(SourceLoc{path, 0, 0}, "",
-                           "the MAT-file holds compressed variables (MATLAB/Octave v7 format), "
-                           "which are not supported",
-                           "save it uncompressed: Octave 'save -v6 file.mat A B C D', MATLAB "
-                           "'save -v6', SciPy savemat(..., do_compression=False)");
-        return false;
-      }
-      if (e.type != miMATRIX) continue;  // other top-level elements are ignored
-      std::string name;
-      MatVariable var;
-      reader.Matrix(e, &name, &var);
-      (*variables)[name] = std::move(var);
-    }
-  } catch (const MatParseError& err) {
-    diagnostics->Error(SourceLoc{path, 0, 0}, "", std::string("corrupt MAT-file: ") + err.what());
-    return false;
-  }
-  return true;
-}
-
 bool ReadStateSpaceMat(const std::string& path, linear::StateSpace* sys, Diagnostics* diagnostics) {
   *sys = linear::StateSpace();
-  std::map<std::string, MatVariable> vars;
-  if (!ReadMatFile(path, &vars, diagnostics)) return false;
-  bool ok = true;
-  bool have[4] = {false, false, false, false};
-  Eigen::MatrixXd* mats[4] = {&sys->A, &sys->B, &sys->C, &sys->D};
+  MatFileReader reader;
+  if (!reader.Open(path, diagnostics)) return false;
+  const SourceLoc loc{path, 0, 0};
   const char* letters[4] = {"A", "B", "C", "D"};
+  Eigen::MatrixXd* mats[4] = {&sys->A, &sys->B, &sys->C, &sys->D};
+  std::array<Shape, 4> shapes;
+  bool ok = true;
+  // 1. kinds and declared sizes only: nothing is read or allocated before they fit together
   for (int k = 0; k < 4; ++k) {
-    auto it = vars.find(letters[k]);
-    if (it == vars.end()) {
+    const MatVariable* v = reader.Find(letters[k]);
+    shapes[k].where = loc;
+    if (v == nullptr) {
       if (k < 2) {
-        diagnostics->Error(SourceLoc{path, 0, 0}, letters[k],
-                           std::string("the MAT-file has no variable '") + letters[k] + "'",
+        diagnostics->Error(loc, letters[k], std::string("the MAT-file has no variable '") + letters[k] + "'",
                            "store the state-space matrices as variables A, B (and C, D)");
         ok = false;
       }
       continue;
     }
-    if (it->second.kind != MatVariable::Kind::kNumeric) {
-      diagnostics->Error(SourceLoc{path, 0, 0}, letters[k],
-                         std::string("variable '") + letters[k] + "' is " +
-                             (it->second.note.empty() ? "not a real numeric matrix" : it->second.note),
-                         "store A, B, C, D as real full double matrices");
+    if (v->corrupt || v->kind != MatVariable::Kind::kNumeric) {
+      diagnostics->Error(loc, letters[k],
+                         std::string("variable '") + letters[k] + "' " +
+                             (v->corrupt ? v->note
+                                         : "is " + (v->note.empty() ? std::string("not a real numeric matrix") : v->note)),
+                         v->corrupt ? "" : "store A, B, C, D as real full double matrices");
       ok = false;
       continue;
     }
-    *mats[k] = it->second.value;
-    have[k] = true;
+    shapes[k] = Shape{true, v->rows, v->cols, loc};
   }
   if (!ok) return false;
-  if (sys->B.size() == 0) sys->B.resize(sys->A.rows(), sys->B.cols());
   const char* name_vars[3] = {"state_names", "input_names", "output_names"};
   std::vector<std::string>* lists[3] = {&sys->state_names, &sys->input_names, &sys->output_names};
+  std::array<long, 3> name_counts = {-1, -1, -1};
+  const std::array<SourceLoc, 3> name_where = {loc, loc, loc};
   for (int k = 0; k < 3; ++k) {
-    auto it = vars.find(name_vars[k]);
-    if (it == vars.end()) continue;
-    if (it->second.kind != MatVariable::Kind::kChar && it->second.kind != MatVariable::Kind::kCell) {
-      diagnostics->Error(SourceLoc{path, 0, 0}, name_vars[k],
-                         std::string("variable '") + name_vars[k] +
-                             "' must be a char matrix or a cell array of strings");
+    if (reader.Find(name_vars[k]) == nullptr) continue;
+    if (!reader.ReadStrings(name_vars[k], lists[k], diagnostics)) {
       ok = false;
       continue;
     }
-    *lists[k] = it->second.strings;
+    name_counts[k] = static_cast<long>(lists[k]->size());
+  }
+  if (!ok || !CheckShapes(&shapes, name_counts, name_where, diagnostics)) return false;
+  // 2. the data
+  for (int k = 0; k < 4; ++k) {
+    if (reader.Find(letters[k]) != nullptr && !reader.ReadNumeric(letters[k], mats[k], diagnostics)) ok = false;
   }
   if (!ok) return false;
-  return FinishStateSpace(path, have[2], have[3], sys, diagnostics);
+  return FinishStateSpace(path, shapes, sys, diagnostics);
 }
 
 void WriteStateSpaceMat(const std::string& path, const linear::StateSpace& sys,
-                        const std::map<std::string, Eigen::MatrixXd>& extra) {
+                        const std::map<std::string, Eigen::MatrixXd>& extra, MatVersion version) {
   linear::ValidateStateSpace(sys, "WriteStateSpaceMat");
-  std::string out;
-  std::string text = "MATLAB 5.0 MAT-file, Platform: FlexDyn, Created by flexdyn linear analysis";
-  text.resize(116, ' ');
-  out += text;
-  out.append(8, '\0');  // subsystem data offset: none
-  const uint16_t version = 0x0100;
-  out.append(reinterpret_cast<const char*>(&version), 2);
-  out += IsLittleEndianMachine() ? "IM" : "MI";
-  out += DoubleMatrixElement("A", sys.A);
-  out += DoubleMatrixElement("B", sys.B);
-  out += DoubleMatrixElement("C", sys.C);
-  out += DoubleMatrixElement("D", sys.D);
-  out += CharMatrixElement("state_names", sys.state_names);
-  out += CharMatrixElement("input_names", sys.input_names);
-  out += CharMatrixElement("output_names", sys.output_names);
-  for (const auto& [name, M] : extra) out += DoubleMatrixElement(name, M);
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("cannot write '" + path + "'");
-  f.write(out.data(), static_cast<std::streamsize>(out.size()));
-  if (!f) throw std::runtime_error("error writing '" + path + "'");
+  MatFileWriter writer(path, version);
+  std::string error;
+  bool ok = writer.Open(&error) && writer.WriteNumeric("A", sys.A, &error) &&
+            writer.WriteNumeric("B", sys.B, &error) && writer.WriteNumeric("C", sys.C, &error) &&
+            writer.WriteNumeric("D", sys.D, &error) &&
+            writer.WriteCharMatrix("state_names", sys.state_names, &error) &&
+            writer.WriteCharMatrix("input_names", sys.input_names, &error) &&
+            writer.WriteCharMatrix("output_names", sys.output_names, &error);
+  for (auto it = extra.begin(); ok && it != extra.end(); ++it) ok = writer.WriteNumeric(it->first, it->second, &error);
+  if (!ok || !writer.Commit(&error)) throw std::runtime_error(error);
 }
 
 std::string JsonNumber(double v) {
@@ -718,46 +474,97 @@ bool ReadStateSpaceJson(const std::string& path, linear::StateSpace* sys, Diagno
     diagnostics->Error(SourceLoc{path, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
     return false;
   }
+  auto at = [&](const YAML::Node& n) {
+    return SourceLoc{path, n.Mark().line + 1, n.Mark().column + 1};
+  };
+  if (!root.IsMap()) {
+    diagnostics->Error(root.IsDefined() && !root.IsNull() ? at(root) : SourceLoc{path, 1, 1}, "",
+                       "a state-space JSON file is an object",
+                       "{\"A\": [[...], ...], \"B\": [[...]], \"C\": ..., \"D\": ..., \"state_names\": [...]}");
+    return false;
+  }
   bool ok = true;
-  bool have[4] = {false, false, false, false};
+  std::array<Shape, 4> shapes;
   Eigen::MatrixXd* mats[4] = {&sys->A, &sys->B, &sys->C, &sys->D};
   const char* letters[4] = {"A", "B", "C", "D"};
+  const char* hint = "a matrix is a list of rows, e.g. [[1, 0], [0, 1]]; [] for no inputs/outputs";
   for (int k = 0; k < 4; ++k) {
     const YAML::Node m = root[letters[k]];
+    shapes[k].where = SourceLoc{path, 0, 0};
     if (!m) {
       if (k < 2) {
-        diagnostics->Error(SourceLoc{path, 0, 0}, letters[k], "missing matrix");
+        diagnostics->Error(SourceLoc{path, 0, 0}, letters[k], "missing matrix", hint);
         ok = false;
       }
       continue;
     }
-    try {
-      const long rows = static_cast<long>(m.size());
-      long cols = rows > 0 ? static_cast<long>(m[0].size()) : 0;
-      mats[k]->resize(rows, cols);
-      for (long r = 0; r < rows; ++r) {
-        if (static_cast<long>(m[r].size()) != cols) {
-          diagnostics->Error(SourceLoc{path, m[r].Mark().line + 1, m[r].Mark().column + 1},
-                             letters[k], "ragged matrix rows");
-          ok = false;
+    shapes[k].where = at(m);
+    if (!m.IsSequence()) {
+      diagnostics->Error(at(m), letters[k], "is not a list of rows", hint);
+      ok = false;
+      continue;
+    }
+    const long rows = static_cast<long>(m.size());
+    long cols = -1;
+    bool matrix_ok = true;
+    std::vector<double> values;
+    for (long r = 0; r < rows && matrix_ok; ++r) {
+      const YAML::Node row = m[r];
+      if (!row.IsSequence()) {
+        diagnostics->Error(at(row), letters[k],
+                           "row " + std::to_string(r + 1) + " is not a list of numbers", hint);
+        matrix_ok = false;
+        break;
+      }
+      if (cols < 0) cols = static_cast<long>(row.size());
+      if (static_cast<long>(row.size()) != cols) {
+        diagnostics->Error(at(row), letters[k],
+                           "row " + std::to_string(r + 1) + " has " + std::to_string(row.size()) +
+                               " numbers, row 1 has " + std::to_string(cols),
+                           "every row of a matrix must have the same number of columns");
+        matrix_ok = false;
+        break;
+      }
+      for (long c = 0; c < cols; ++c) {
+        const YAML::Node e = row[c];
+        double v = 0.0;
+        if (!e.IsScalar() || !YAML::convert<double>::decode(e, v)) {
+          diagnostics->Error(at(e), letters[k],
+                             "entry (" + std::to_string(r + 1) + ", " + std::to_string(c + 1) +
+                                 ") is not a number", hint);
+          matrix_ok = false;
           break;
         }
-        for (long c = 0; c < cols; ++c) (*mats[k])(r, c) = m[r][c].as<double>();
+        values.push_back(v);
       }
-      have[k] = true;
-    } catch (const YAML::Exception& e) {
-      diagnostics->Error(SourceLoc{path, e.mark.line + 1, e.mark.column + 1}, letters[k],
-                         "matrix entries must be numbers");
-      ok = false;
     }
+    if (!matrix_ok) {
+      ok = false;
+      continue;
+    }
+    if (rows > 0 && cols == 0) {
+      diagnostics->Error(at(m), letters[k], "has " + std::to_string(rows) + " empty rows",
+                         "write a matrix with no columns as [] (or leave it out)");
+      ok = false;
+      continue;
+    }
+    *mats[k] = rows == 0 ? Eigen::MatrixXd(0, 0)
+                         : Eigen::MatrixXd(Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                               values.data(), rows, cols));
+    shapes[k] = ShapeOf(*mats[k], true, at(m));
   }
-  sys->state_names = JsonNames(root, "state_names", path, diagnostics, &ok);
-  sys->input_names = JsonNames(root, "input_names", path, diagnostics, &ok);
-  sys->output_names = JsonNames(root, "output_names", path, diagnostics, &ok);
-  if (!ok) return false;
-  if (sys->B.size() == 0) sys->B.resize(sys->A.rows(), static_cast<Eigen::Index>(sys->input_names.size()));
-  if (have[2] && sys->C.size() == 0) sys->C.resize(static_cast<Eigen::Index>(sys->output_names.size()), sys->A.rows());
-  return FinishStateSpace(path, have[2], have[3], sys, diagnostics);
+  const char* name_keys[3] = {"state_names", "input_names", "output_names"};
+  std::vector<std::string>* lists[3] = {&sys->state_names, &sys->input_names, &sys->output_names};
+  std::array<long, 3> name_counts = {-1, -1, -1};
+  std::array<SourceLoc, 3> name_where;
+  for (int k = 0; k < 3; ++k) {
+    *lists[k] = JsonNames(root, name_keys[k], path, diagnostics, &ok);
+    const YAML::Node n = root[name_keys[k]];
+    name_where[k] = n ? at(n) : SourceLoc{path, 0, 0};
+    name_counts[k] = n ? static_cast<long>(lists[k]->size()) : -1;
+  }
+  if (!ok || !CheckShapes(&shapes, name_counts, name_where, diagnostics)) return false;
+  return FinishStateSpace(path, shapes, sys, diagnostics);
 }
 
 bool ReadStateSpaceAuto(const std::string& path_or_prefix, linear::StateSpace* sys,

@@ -544,6 +544,22 @@ void EmitNumber(YAML::Emitter& out, const char* key, double x) {
   out << YAML::Key << key << YAML::Value << FormatNumber(x);
 }
 
+void EmitModalAttachment(YAML::Emitter& out, int fe_node, const Eigen::MatrixXd& modal_translation,
+                         const Eigen::MatrixXd& modal_rotation) {
+  if (fe_node >= 0) {
+    out << YAML::Key << "fe_node" << YAML::Value << fe_node;
+    return;
+  }
+  if (modal_translation.size() > 0) {
+    out << YAML::Key << "modal_translation" << YAML::Value;
+    EmitMatrix(out, modal_translation);
+  }
+  if (modal_rotation.size() > 0) {
+    out << YAML::Key << "modal_rotation" << YAML::Value;
+    EmitMatrix(out, modal_rotation);
+  }
+}
+
 void EmitTable(YAML::Emitter& out, const std::vector<double>& x, const std::vector<double>& y) {
   out << YAML::BeginSeq;
   for (size_t i = 0; i < x.size() && i < y.size(); ++i)
@@ -582,6 +598,12 @@ void EmitTimeFunctionKeys(YAML::Emitter& out, const TimeFunctionSpec& f,
       out << YAML::Key << "type" << YAML::Value << "table";
       out << YAML::Key << "table" << YAML::Value << YAML::Flow;
       EmitTable(out, f.table_time, f.table_value);
+      if (f.after_end != TimeFunctionSpec::AfterEnd::kUnspecified) {
+        using AfterEnd = TimeFunctionSpec::AfterEnd;
+        out << YAML::Key << "after_end" << YAML::Value
+            << (f.after_end == AfterEnd::kHoldValue ? "hold_value"
+                : f.after_end == AfterEnd::kHoldRate ? "hold_rate" : "error");
+      }
       break;
   }
 }

@@ -30,6 +30,10 @@ std::string FormatNumber(double x);
 void EmitVector(YAML::Emitter& out, const Eigen::VectorXd& v);
 void EmitMatrix(YAML::Emitter& out, const Eigen::MatrixXd& m);
 void EmitNumber(YAML::Emitter& out, const char* key, double x);
+/// Where a point sits on a flexible body: `fe_node: N` when fe_node >= 0, else its
+/// modal_translation / modal_rotation rows when given (hinge points, sensors, force elements).
+void EmitModalAttachment(YAML::Emitter& out, int fe_node, const Eigen::MatrixXd& modal_translation,
+                         const Eigen::MatrixXd& modal_rotation);
 /// [[x0, y0], [x1, y1], ...].
 void EmitTable(YAML::Emitter& out, const std::vector<double>& x, const std::vector<double>& y);
 /// The type and keys of a TimeFunctionSpec into an open map; the constant-rate kind is called

@@ -14,9 +14,11 @@ Mode MakeMode(const std::complex<double>& eigenvalue) {
   m.eigenvalue = eigenvalue;
   m.wn_rad_s = std::abs(eigenvalue);
   m.freq_Hz = m.wn_rad_s / (2.0 * M_PI);
-  m.zeta = m.wn_rad_s > 0.0 ? -eigenvalue.real() / m.wn_rad_s : -1.0;
-  m.time_constant_s = eigenvalue.real() != 0.0 ? -1.0 / eigenvalue.real()
-                                               : std::numeric_limits<double>::infinity();
+  // zeta = -cos(arg lambda) is undefined at lambda = 0 (no direction): NaN, not MATLAB's -1.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  m.zeta = m.wn_rad_s > 0.0 ? -eigenvalue.real() / m.wn_rad_s : nan;
+  // A time constant describes a decay: only for Re(lambda) < 0.
+  m.time_constant_s = eigenvalue.real() < 0.0 ? -1.0 / eigenvalue.real() : nan;
   return m;
 }
 

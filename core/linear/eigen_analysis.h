@@ -17,9 +17,11 @@ struct Mode {
   std::complex<double> eigenvalue;  ///< lambda = re + j im, rad/s
   double wn_rad_s = 0.0;            ///< natural frequency |lambda|, rad/s
   double freq_Hz = 0.0;             ///< wn / (2 pi), Hz
-  /// Damping ratio zeta = -re / |lambda| = -cos(arg lambda); -1 for lambda = 0 (as MATLAB damp).
+  /// Damping ratio zeta = -re / |lambda| = -cos(arg lambda); NaN for lambda = 0 exactly (a
+  /// direction-less root has no damping ratio; MATLAB's damp gives -1 there).
   double zeta = 0.0;
-  /// Time constant tau = -1 / re, s; +inf when re == 0; negative for unstable modes.
+  /// Time constant tau = -1 / re, s, of a decaying mode (re < 0); NaN for re >= 0 (neutral or
+  /// growing modes have no decay time).
   double time_constant_s = 0.0;
   Eigen::VectorXcd eigenvector;     ///< (n) right eigenvector, unit 2-norm, largest entry real > 0
 };

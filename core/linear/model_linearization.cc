@@ -22,6 +22,7 @@
 
 #include "core/control/control_system.h"
 #include "core/dynamics/commanded_coordinates.h"
+#include "core/dynamics/control_coupling.h"
 #include "core/dynamics/generalized_inputs.h"
 #include "core/dynamics/multibody_kinematics.h"
 #include "core/dynamics/sensor_outputs.h"
@@ -220,21 +221,71 @@ Eigen::VectorXd EvalModel(const Model& model, double t, const Eigen::VectorXd& y
   return y_dot;
 }
 
-// The DynamicsFunction over z. Each function owns its workspace: one linearization calls f from
-// one thread, but two linearizations of one model can run at once.
+// The commands that are inputs of the linear model: all of Model::control_command_names()
+// except the generalized-force actuators that no controller drives and the model file does not
+// declare (those are the columns force.hinge.<h>.<coord> / force.body.<b>.xiK already).
+std::vector<int> LinearInputCommands(const Model& model) {
+  const int ncmd = static_cast<int>(model.control_command_names().size());
+  std::vector<bool> keep(static_cast<size_t>(ncmd), true);
+  for (const ForceActuator& a : model.actuators()) keep[static_cast<size_t>(a.command_index)] = a.declared;
+  if (model.control() != nullptr)
+    for (int c : model.control()->driven_commands()) keep[static_cast<size_t>(c)] = true;
+  std::vector<int> out;
+  for (int c = 0; c < ncmd; ++c)
+    if (keep[static_cast<size_t>(c)]) out.push_back(c);
+  return out;
+}
+
+// The state signals (Model::state_signals(): indices into control_signal_names()) that are not
+// linear states already: quaternion components, dependent rates and positions. Outputs of the
+// linear model after the sensor signals. Not the Euler angles of quaternion hinges (singular at
+// the sequence's gimbal lock, where an LVLH-held attitude may sit; dtheta is the linear
+// attitude), nor the monitors: the report method's fit (--method report) does not converge on
+// them for a spinning flexible body (samples/spinning_beam.yaml: H_z columns off by 1e6 while
+// Richardson gives the exact J), so they stay controller signals only for now.
+std::vector<int> ExtraSignalOutputs(const Model& model, const std::vector<std::string>& z_names) {
+  std::vector<int> out;
+  for (const StateSignal& ss : model.state_signals()) {
+    if (ss.kind == StateSignal::Kind::kEulerAngle || ss.kind == StateSignal::Kind::kMonitor) continue;
+    const std::string& name = model.control_signal_names()[static_cast<size_t>(ss.signal)];
+    if (std::find(z_names.begin(), z_names.end(), name) == z_names.end()) out.push_back(ss.signal);
+  }
+  return out;
+}
+
+// The DynamicsFunction over z, with inputs u = [generalized forces (num_speeds); the commands
+// `commands` (indices into control_command_names())] and outputs [z; sensor signals; the signals
+// `extra_outputs`]. Each function owns its workspace: one linearization calls f from one
+// thread, but two linearizations of one model can run at once.
 DynamicsFunction MakeModelFunction(const std::shared_ptr<const Model>& model,
-                                   const std::shared_ptr<const StateMap>& map) {
+                                   const std::shared_ptr<const StateMap>& map,
+                                   const std::vector<int>& commands,
+                                   const std::vector<int>& extra_outputs) {
   auto ws = std::make_shared<dynamics::Workspace>(*model);
-  return [model, map, ws](double t, const Eigen::VectorXd& z, const Eigen::VectorXd& u,
-                          Eigen::VectorXd* z_dot, Eigen::VectorXd* y_out) {
+  const int nspeeds = model->num_speeds();
+  const int ncmd = static_cast<int>(model->control_command_names().size());
+  const int nsensors = static_cast<int>(dynamics::SensorOutputColumns(*model).size());
+  return [model, map, ws, commands, extra_outputs, nspeeds, ncmd, nsensors](
+             double t, const Eigen::VectorXd& z, const Eigen::VectorXd& u, Eigen::VectorXd* z_dot,
+             Eigen::VectorXd* y_out) {
     const Eigen::VectorXd y = map->ToModelState(z);
-    const Eigen::VectorXd y_dot = EvalModel(*model, t, y, u, ws.get());
+    Eigen::VectorXd inputs;
+    if (u.size() > 0) {
+      inputs = Eigen::VectorXd::Zero(nspeeds + ncmd);
+      inputs.head(nspeeds) = u.head(nspeeds);
+      for (size_t k = 0; k < commands.size(); ++k)
+        inputs(nspeeds + commands[k]) = u(nspeeds + static_cast<Eigen::Index>(k));
+    }
+    const Eigen::VectorXd y_dot = EvalModel(*model, t, y, inputs, ws.get());
     *z_dot = map->ToLinearRate(y, y_dot);
     if (y_out != nullptr) {
-      Eigen::VectorXd sensors;
-      dynamics::CalcSensorOutputs(*model, t, *ws, &sensors);
-      y_out->resize(z.size() + sensors.size());
-      *y_out << z, sensors;
+      dynamics::CalcControlSignals(*model, t, y, ws.get(), /*all_signals=*/true);
+      const Eigen::VectorXd& s = ws->control_signals;
+      y_out->resize(z.size() + nsensors + static_cast<Eigen::Index>(extra_outputs.size()));
+      y_out->head(z.size()) = z;
+      y_out->segment(z.size(), nsensors) = s.head(nsensors);
+      for (size_t k = 0; k < extra_outputs.size(); ++k)
+        (*y_out)(z.size() + nsensors + static_cast<Eigen::Index>(k)) = s(extra_outputs[k]);
     }
   };
 }
@@ -457,16 +508,19 @@ bool MakeModelLinearizationProblem(const OperatingPointRequest& request,
   const std::shared_ptr<const Model>& model = op.model;
   const std::shared_ptr<const StateMap>& map = op.map;
   const double t = op.t;
-  problem->f = MakeModelFunction(model, map);
+  const std::vector<int> commands = LinearInputCommands(*model);
+  const std::vector<int> extra_outputs = ExtraSignalOutputs(*model, map->names());
+  problem->f = MakeModelFunction(model, map, commands, extra_outputs);
   problem->t = t;
   problem->x0 = map->z_ref();
   problem->input_names = dynamics::GeneralizedInputNames(*model);
-  for (const std::string& c : model->control_command_names()) problem->input_names.push_back(c);
+  for (int c : commands) problem->input_names.push_back(model->control_command_names()[static_cast<size_t>(c)]);
   problem->u0 = Eigen::VectorXd::Zero(static_cast<int>(problem->input_names.size()));
   problem->state_names = map->names();
   problem->output_names = problem->state_names;
   const std::vector<std::string> sensors = dynamics::SensorOutputColumns(*model);
   problem->output_names.insert(problem->output_names.end(), sensors.begin(), sensors.end());
+  for (int c : extra_outputs) problem->output_names.push_back(model->control_signal_names()[static_cast<size_t>(c)]);
   problem->model_state = map->y_ref();
   // Angles, modal coordinates and rates have different scales; Richardson steps start at
   // 5 % of max(|value|, 1).
@@ -526,8 +580,13 @@ bool LinearizeModelPlantController(const OperatingPointRequest& request,
   const int nb = static_cast<int>(commands.size());
   AppendNew(control->driven_commands(), &commands);
   std::vector<int> plant_outputs = signals;  // then the signals no controller reads
-  std::vector<int> all_signals(model->control_signal_names().size());
-  for (size_t i = 0; i < all_signals.size(); ++i) all_signals[i] = static_cast<int>(i);
+  std::vector<bool> skip(model->control_signal_names().size(), false);  // as ExtraSignalOutputs
+  for (const StateSignal& ss : model->state_signals())
+    skip[static_cast<size_t>(ss.signal)] =
+        ss.kind == StateSignal::Kind::kEulerAngle || ss.kind == StateSignal::Kind::kMonitor;
+  std::vector<int> all_signals;
+  for (size_t i = 0; i < skip.size(); ++i)
+    if (!skip[i]) all_signals.push_back(static_cast<int>(i));
   AppendNew(all_signals, &plant_outputs);
   // Linear states: the controllers' continuous states are a block of the model state.
   const int c0 = model->control_state_offset(), nc = control->num_continuous_states();
@@ -570,6 +629,8 @@ bool LinearizeModelPlantController(const OperatingPointRequest& request,
     x_dot->resize(static_cast<Eigen::Index>(z_plant.size()));
     for (size_t i = 0; i < z_plant.size(); ++i) (*x_dot)(static_cast<Eigen::Index>(i)) = z_dot(z_plant[i]);
     if (y_out != nullptr) {
+      // Every signal, not only those the controllers read (the others are outputs too).
+      dynamics::CalcControlSignals(*model, tt, y, ws.get(), /*all_signals=*/true);
       y_out->resize(static_cast<Eigen::Index>(plant_outputs.size()));
       for (size_t k = 0; k < plant_outputs.size(); ++k)
         (*y_out)(static_cast<Eigen::Index>(k)) = ws->control_signals(plant_outputs[k]);

@@ -9,8 +9,12 @@
 //    The nominal attitude turns at the operating point's w_PQ_Q, so a steady spin or an
 //    LVLH-aligned orbiting body linearizes to a time-invariant A. In closed loops the positions
 //    of the dependent speeds are dropped and recomputed by closing the loops.
-//  * Inputs u: generalized forces along all speeds (core/dynamics/generalized_inputs.h), N or N m.
-//  * Outputs: z itself, then the sensor signals of core/dynamics/sensor_outputs.h (III-20).
+//  * Inputs u: generalized forces along all speeds (core/dynamics/generalized_inputs.h), N or N m,
+//    then the controller commands (Model::control_command_names()) except the hinge/modal
+//    actuators that no controller drives and the model does not declare (same as the forces).
+//  * Outputs: z itself, then the sensor signals of core/dynamics/sensor_outputs.h (III-20), then
+//    the state signals that are not in z (quaternion components, dependent rates and positions,
+//    not the Euler angles of quaternion hinges nor the monitors).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -104,7 +108,8 @@ bool LinearizeModel(const OperatingPointRequest& request, const LinearizationOpt
 ///    removed from the linear state, held at the operating point), inputs = the loop commands
 ///    (B, then the other commands the controllers drive, as deviations from their operating-point
 ///    values), outputs = Model::control_signal_names() (X_ss, then the other signals the
-///    controllers read, then the rest);
+///    controllers read, then the rest except the Euler angles of quaternion hinges and the
+///    monitors that no controller reads);
 ///  * controller: ControlSystem evaluated alone, states = its continuous states, inputs = the
 ///    loop signals (X_ss first), outputs = the loop commands (B first); sampled blocks are held at
 ///    their values (no continuous equivalent; a warning).

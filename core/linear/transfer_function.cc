@@ -1,6 +1,8 @@
 #include "core/linear/transfer_function.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "core/linear/balance.h"
@@ -48,6 +50,84 @@ TransferFunction CalcTransferFunction(const StateSpace& siso, const TransferFunc
   }
   tf.bode_gain = tf.identically_zero ? 0.0 : tf.root_gain * std::exp(log_sum).real();
   return tf;
+}
+
+namespace {
+
+// Bode factors of the roots away from the origin (see CalcBodeForm).
+std::vector<BodeFactor> MakeBodeFactors(const Eigen::VectorXcd& roots, double origin_tolerance,
+                                        double imag_tolerance) {
+  std::vector<BodeFactor> factors;
+  for (Eigen::Index i = 0; i < roots.size(); ++i) {
+    const std::complex<double> r = roots(i);
+    const double mag = std::abs(r);
+    if (mag <= origin_tolerance) continue;
+    BodeFactor f;
+    if (std::abs(r.imag()) <= imag_tolerance * std::max(1.0, mag)) {
+      // (s - r) = -r (1 + s tau), tau = -1/r
+      f.order = 1;
+      f.root = r.real();
+      f.tau_s = -1.0 / r.real();
+      f.corner_rad_s = std::abs(r.real());
+    } else if (r.imag() > 0.0) {
+      // (s - r)(s - r*) = wn^2 (1 + 2 zeta s/wn + s^2/wn^2)
+      f.order = 2;
+      f.root = r;
+      f.wn_rad_s = mag;
+      f.corner_rad_s = mag;
+      f.zeta = -r.real() / mag;
+    } else {
+      continue;  // the conjugate of a listed pair
+    }
+    factors.push_back(f);
+  }
+  std::stable_sort(factors.begin(), factors.end(), [](const BodeFactor& a, const BodeFactor& b) {
+    return a.corner_rad_s < b.corner_rad_s;
+  });
+  return factors;
+}
+
+std::string G6(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", v);
+  return buf;
+}
+
+std::string FactorProduct(const std::vector<BodeFactor>& factors, int origin) {
+  std::string s;
+  if (origin == 1) s += "s";
+  if (origin > 1) s += "s^" + std::to_string(origin);
+  for (const BodeFactor& f : factors) {
+    if (f.order == 1) {
+      s += "(1 " + std::string(f.tau_s < 0 ? "- " : "+ ") + G6(std::abs(f.tau_s)) + " s)";
+    } else {
+      s += "(1 " + std::string(f.zeta < 0 ? "- " : "+ ") + G6(std::abs(2.0 * f.zeta / f.wn_rad_s)) +
+           " s + s^2/" + G6(f.wn_rad_s * f.wn_rad_s) + ")";
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+BodeForm CalcBodeForm(const TransferFunction& tf, double imag_tolerance) {
+  BodeForm form;
+  form.gain = tf.bode_gain;
+  form.num_origin_zeros = tf.num_origin_zeros;
+  form.num_origin_poles = tf.num_origin_poles;
+  if (tf.identically_zero) return form;
+  form.numerator = MakeBodeFactors(tf.zeros, tf.origin_tolerance, imag_tolerance);
+  form.denominator = MakeBodeFactors(tf.poles, tf.origin_tolerance, imag_tolerance);
+  return form;
+}
+
+std::string FormatBodeForm(const BodeForm& form) {
+  const std::string num = FactorProduct(form.numerator, form.num_origin_zeros);
+  const std::string den = FactorProduct(form.denominator, form.num_origin_poles);
+  std::string s = G6(form.gain);
+  if (!num.empty()) s += " " + num;
+  if (!den.empty()) s += " / (" + den + ")";
+  return s;
 }
 
 std::complex<double> EvalFactors(const TransferFunction& tf, const std::complex<double>& s) {

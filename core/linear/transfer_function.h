@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <complex>
 #include <string>
+#include <vector>
 
 #include "core/linear/state_space.h"
 
@@ -37,9 +38,39 @@ struct TransferFunction {
   double origin_tolerance = 0.0; ///< the tolerance used
 };
 
+/// One factor of the Bode (time-constant) form of CR-144020 eq. III-69, normalized to 1 at s = 0:
+///   first order  (1 + tau s),                      tau = -1/r for a real root r (corner |r|);
+///   second order (1 + 2 zeta s/wn + s^2/wn^2),     wn = |r|, zeta = -Re(r)/|r| for a pair r, r*.
+/// A stable pole has tau > 0 / zeta > 0; a right-half-plane root gives tau < 0 / zeta < 0.
+struct BodeFactor {
+  int order = 1;                 ///< 1 or 2
+  std::complex<double> root;     ///< the root (second order: the member with Im > 0), rad/s
+  double tau_s = 0.0;            ///< first order: time constant -1/r, s
+  double corner_rad_s = 0.0;     ///< first order |r|, second order wn, rad/s
+  double zeta = 0.0;             ///< second order: damping ratio
+  double wn_rad_s = 0.0;         ///< second order: natural frequency, rad/s
+};
+
+/// G(s) = K s^(n0z - n0p) prod numerator factors / prod denominator factors (CR-144020 III-69),
+/// K the Bode gain k_B; roots at the origin (integrators, differentiators) counted, not listed.
+struct BodeForm {
+  double gain = 0.0;             ///< K = k_B
+  int num_origin_zeros = 0;      ///< differentiators s
+  int num_origin_poles = 0;      ///< integrators 1/s
+  std::vector<BodeFactor> numerator, denominator;  ///< ascending corner frequency
+};
+
 /// Poles, zeros and gains of a 1-input 1-output system.
 TransferFunction CalcTransferFunction(const StateSpace& siso,
                                       const TransferFunctionOptions& options = {});
+
+/// The Bode form of `tf`. A root is real when |Im r| <= imag_tolerance * max(1, |r|) (its real
+/// part is used); complex roots pair with their conjugates (a root with Im > 0 gives the factor,
+/// its partner with Im < 0 is skipped; real systems have exact conjugate pairs).
+BodeForm CalcBodeForm(const TransferFunction& tf, double imag_tolerance = 1e-9);
+
+/// "K s^n (1 + tau s)(1 + 2 zeta s/wn + s^2/wn^2) / (...)" with %.6g numbers, for reports.
+std::string FormatBodeForm(const BodeForm& form);
 
 /// G(s) evaluated from the factors (for checks; the frequency response uses the state space).
 std::complex<double> EvalFactors(const TransferFunction& tf, const std::complex<double>& s);

@@ -1,6 +1,8 @@
 // Compile stage of the model-file section `controllers:` (docs/model-format.md "controllers"):
-// the control system of CR-144020 eq. II-4 reads named sensor signals and drives wheel torques,
-// load components, commanded hinge coordinates and user-code thermal deformations. Called from Compile() after the wheels.
+// the control system of CR-144020 eq. II-4 reads named sensor signals and state signals (hinge
+// and modal coordinates and rates, monitors) and drives wheel torques, load components,
+// commanded hinge coordinates, user-code thermal deformations and generalized-force actuators
+// on the free hinge and modal coordinates. Called from Compile() after the wheels.
 #include "core/control/control_system.h"
 #include "core/dynamics/sensor_outputs.h"
 #include "core/model/model.h"
@@ -69,7 +71,131 @@ void WarnAboutUndrivenThermal(const ModelSpec& spec, const Model& M, Diagnostics
   }
 }
 
+// The state signals (docs/model-format.md "controllers"): every position and speed, the Euler
+// angles of quaternion hinges and the appendix-D monitors, named as the results columns.
+void AddStateSignals(const Model& M, std::vector<std::string>* names, std::vector<StateSignal>* out) {
+  auto add = [&](const std::string& name, StateSignal::Kind kind, int index, int hinge) {
+    StateSignal ss;
+    ss.signal = static_cast<int>(names->size());
+    ss.kind = kind;
+    ss.index = index;
+    ss.hinge = hinge;
+    names->push_back(name);
+    out->push_back(ss);
+  };
+  const std::vector<std::string>& q = M.position_names();
+  const std::vector<std::string>& u = M.speed_names();
+  for (size_t i = 0; i < q.size(); ++i) add(q[i], StateSignal::Kind::kPosition, static_cast<int>(i), -1);
+  for (size_t i = 0; i < u.size(); ++i) add(u[i], StateSignal::Kind::kSpeed, static_cast<int>(i), -1);
+  for (int k : M.tree_order()) {
+    const Hinge& h = M.hinge(k);
+    if (!h.quaternion) continue;
+    for (int i = 0; i < 3; ++i)
+      add("hinge." + h.name + "." + kHingeCoordinateNames[i], StateSignal::Kind::kEulerAngle, i, k);
+  }
+  int i = 0;
+  for (const char* m : {"H_x", "H_y", "H_z", "L_x", "L_y", "L_z", "energy", "closure_error"})
+    add(m, StateSignal::Kind::kMonitor, i++, -1);
+}
+
+// The constraint forces lambda depend on the accelerations, hence on the commands of the same
+// evaluation: reading them would be an algebraic loop through the plant (docs/theory.md 5.8).
+bool RefuseConstraintForceSignals(const ModelSpec& spec, Diagnostics* diags) {
+  bool ok = true;
+  auto check = [&](const std::string& name, const SourceLoc& loc, const std::string& field) {
+    if (name.rfind("lambda.", 0) != 0) return;
+    ok = false;
+    diags->Error(loc, field,
+                 "constraint force " + name + " cannot be a controller input: lambda follows from "
+                 "the accelerations, which depend on the commands of the same instant (an "
+                 "algebraic loop through the plant)",
+                 "measure the hinge torque another way (e.g. a spring's deflection, or the "
+                 "command of a commanded coordinate's servo), or read it from the results");
+  };
+  for (const control::ControllerSpec& c : spec.controllers) {
+    for (const control::BlockSpec& b : c.blocks)
+      for (const control::SignalRef& r : b.inputs)
+        check(r.name, b.LocOf("input"), "controllers[" + c.name + "].blocks[" + b.name + "].input");
+    for (const control::CommandOutputSpec& o : c.outputs)
+      check(o.source.name, o.loc, "controllers[" + c.name + "].outputs." + o.command);
+    for (const std::string& s : c.roles.sensor_signals)
+      check(s, c.roles.loc, "controllers[" + c.name + "].roles.sensor_signals");
+  }
+  return ok;
+}
+
 }  // namespace
+
+// Generalized-force actuators along every speed of a tree hinge and every modal coordinate,
+// with the saturation and slew rate of the coordinates' `actuator:` specs (slew-limited ones get
+// an auxiliary state, before the controller states).
+void CompileActuators(const ModelSpec& spec, Model* model, Diagnostics* diags) {
+  Model& M = *model;
+  M.actuators_.clear();
+  M.num_actuator_states_ = 0;
+  for (int k = 0; k < M.num_hinges(); ++k) {
+    const Hinge& h = M.hinge(k);
+    for (int c = 0; c < 6; ++c) {
+      const ActuatorSpec& as = spec.hinges[k].coordinates[c].actuator;
+      if (!as.present) continue;
+      const std::string field = "hinges[" + h.name + "].coordinates." + kHingeCoordinateNames[c] +
+                                ".actuator";
+      if (h.coords[c].mode != CoordinateMode::kFree)
+        diags->Error(as.loc, field, "an actuator needs a free coordinate",
+                     "set 'mode: free' (a commanded coordinate is driven by its servo, its torque "
+                     "is lambda), or remove the actuator");
+      else if (!h.in_tree)
+        diags->Error(as.loc, field,
+                     "hinge '" + h.name + "' closes a loop: its free coordinates are not speeds of "
+                     "the model, so they cannot carry an actuator",
+                     "put the actuator on a tree hinge of the loop");
+      else if (h.quaternion && c < 3)
+        diags->Error(as.loc, field,
+                     "hinge '" + h.name + "' has three free rotations (quaternion attitude): its "
+                     "torques are hinge." + h.name + ".w_x.torque .. w_z.torque, without limits",
+                     "lock or prescribe one rotation to give a rotation actuator limits");
+    }
+  }
+  auto add = [&](int speed, const std::string& command, const ActuatorSpec* as) {
+    ForceActuator a;
+    a.speed = speed;
+    a.command_index = static_cast<int>(M.control_command_names_.size());
+    M.control_command_names_.push_back(command);
+    if (as != nullptr && as->present) {
+      a.declared = true;
+      a.max = as->max;
+      a.slew_rate = as->slew_rate;
+      a.time_constant = as->time_constant;
+      if (a.slew_rate > 0.0) {
+        a.aux_index = static_cast<int>(M.aux_state_names_.size());
+        const std::string base = command.substr(0, command.rfind('.'));
+        const bool torque = command.size() > 7 && command.compare(command.size() - 7, 7, ".torque") == 0;
+        M.aux_state_names_.push_back(base + (torque ? ".applied_torque" : ".applied_force"));
+        M.aux_state_is_speed_.push_back(false);
+        Eigen::VectorXd aux(M.aux_initial_state_.size() + 1);
+        aux << M.aux_initial_state_, 0.0;
+        M.aux_initial_state_ = aux;
+        ++M.num_actuator_states_;
+      }
+    }
+    M.actuators_.push_back(a);
+  };
+  for (int k : M.tree_order_) {
+    const Hinge& h = M.hinges_[k];
+    int slot = h.u_offset;
+    const std::string prefix = "hinge." + h.name + ".";
+    if (h.quaternion)
+      for (const char* w : {"w_x", "w_y", "w_z"}) add(slot++, prefix + w + ".torque", nullptr);
+    for (int c : h.free_coords) {
+      if (h.quaternion && c < 3) continue;
+      add(slot++, prefix + kHingeCoordinateNames[c] + (c < 3 ? ".torque" : ".force"),
+          &spec.hinges[k].coordinates[c].actuator);
+    }
+  }
+  for (const Body& b : M.bodies_)
+    for (int j = 0; j < b.num_modes; ++j)
+      add(b.xidot_offset + j, "body." + b.name + ".xi" + std::to_string(j + 1) + ".force", nullptr);
+}
 
 void CompileControllers(const ModelSpec& spec, Model* model, Diagnostics* diags) {
   Model& M = *model;
@@ -84,6 +210,9 @@ void CompileControllers(const ModelSpec& spec, Model* model, Diagnostics* diags)
     M.control_signal_names_.push_back(name);
     M.control_signal_names_.push_back(name + "_dot");
   }
+  M.state_signals_.clear();
+  M.control_state_signals_.clear();
+  AddStateSignals(M, &M.control_signal_names_, &M.state_signals_);
   M.control_command_names_.clear();
   for (MomentumWheel& w : M.wheels_) {
     if (w.constant_speed) continue;
@@ -110,7 +239,8 @@ void CompileControllers(const ModelSpec& spec, Model* model, Diagnostics* diags)
       M.control_command_names_.push_back("thermal." + M.bodies_[th.body].name + ".xi" +
                                          std::to_string(k + 1));
   }
-  if (!spec.controllers.empty()) {
+  CompileActuators(spec, &M, diags);
+  if (!spec.controllers.empty() && RefuseConstraintForceSignals(spec, diags)) {
     M.control_ = control::ControlSystem::Compile(spec.controllers, M.control_signal_names_,
                                                  M.control_command_names_, diags);
   }
@@ -123,6 +253,12 @@ void CompileControllers(const ModelSpec& spec, Model* model, Diagnostics* diags)
       for (size_t i = 0; i < M.sensors_.size(); ++i)
         if (name.rfind("sensor." + M.sensors_[i].name + ".", 0) == 0) M.control_sensors_read_[i] = true;
     }
+    // The state signals read (they follow the sensor, wheel and commanded-coordinate signals).
+    const int first = M.state_signals_.empty() ? 0 : M.state_signals_.front().signal;
+    for (int used : M.control_->used_signals())
+      if (!M.state_signals_.empty() && used >= first &&
+          used < first + static_cast<int>(M.state_signals_.size()))
+        M.control_state_signals_.push_back(M.state_signals_[static_cast<size_t>(used - first)]);
   }
   WarnAboutIdleLoads(spec, M, diags);
   WarnAboutUndrivenCoordinates(spec, M, diags);

@@ -67,6 +67,18 @@ SpringLaw CompileSpring(const SpringSpec& spec, const std::string& field, Diagno
     const double e0 = Interpolate(law.table_x, law.table_energy, spec.neutral);
     for (double& e : law.table_energy) e -= e0;
   }
+  if (!spec.damping_table_rate.empty()) {
+    const std::vector<double>& r = spec.damping_table_rate;
+    bool ok = r.size() >= 2 && r.size() == spec.damping_table_force.size();
+    for (size_t i = 1; ok && i < r.size(); ++i) ok = r[i] > r[i - 1];
+    if (!ok) {
+      diags->Error(spec.loc, field + ".damping_table",
+                   "a damping table needs at least two [rate, force] rows with increasing rates");
+      return law;
+    }
+    law.damping_rate = r;
+    law.damping_force = spec.damping_table_force;
+  }
   return law;
 }
 
@@ -93,11 +105,18 @@ void CompileCommanded(const CoordinateSpec& cs, const std::string& field, Diagno
 
 }  // namespace
 
+SpringLaw CompileSpringLaw(const SpringSpec& spec, const std::string& field,
+                           Diagnostics* diagnostics) {
+  return CompileSpring(spec, field, diagnostics);
+}
+
 double SpringLaw::Force(double x, double x_dot) const {
   if (!present) return 0.0;
   const double restoring =
       table_x.empty() ? stiffness * (x - neutral) : Interpolate(table_x, table_force, x);
-  return -restoring - damping * x_dot;
+  const double damper = damping_rate.empty() ? damping * x_dot
+                                             : Interpolate(damping_rate, damping_force, x_dot);
+  return -restoring - damper;
 }
 
 double SpringLaw::Energy(double x) const {
@@ -351,6 +370,17 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
           diags->Error(cs.prescribed.loc, cfield + ".prescribed", e.what());
         }
         cc.initial = cc.prescribed.Value(0.0);
+        const TimeFunctionSpec& f = cs.prescribed;
+        if (f.kind == TimeFunctionSpec::Kind::kTable && !f.table_time.empty() &&
+            f.after_end == TimeFunctionSpec::AfterEnd::kUnspecified &&
+            spec.simulation.t_end > f.table_time.back())
+          diags->Warning(f.loc, cfield + ".prescribed",
+                         "the table ends at t = " + Num(f.table_time.back()) +
+                             " s, before the simulation's t_end = " +
+                             Num(spec.simulation.t_end) +
+                             " s: from then on the coordinate holds its last value (rate 0)",
+                         "say what happens after the last row: 'after_end: hold_value', "
+                         "'hold_rate' (on at the end rate) or 'error'");
       }
       if (cs.mode == CoordinateMode::kCommanded) {
         CompileCommanded(cs, cfield, diags);
@@ -369,12 +399,20 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
     }
     hinge.quaternion = free_rotations == 3;
     if (hinge.quaternion) {
-      for (int c = 0; c < 3; ++c)
-        if (hs.coordinates[c].spring.present)
-          diags->Error(hs.coordinates[c].spring.loc,
-                       field + ".coordinates." + kHingeCoordinateNames[c] + ".spring",
-                       "springs on a hinge with three free rotations are not supported",
-                       "lock or prescribe one rotation, or model the spring as a flexible body");
+      // Rotational spring on the rotation vector (core/dynamics/force_elements.h): linear,
+      // about the identity.
+      for (int c = 0; c < 3; ++c) {
+        const SpringSpec& sp = hs.coordinates[c].spring;
+        const std::string sfield = field + ".coordinates." + kHingeCoordinateNames[c] + ".spring";
+        if (sp.present && (!sp.table_x.empty() || !sp.damping_table_rate.empty()))
+          diags->Error(sp.loc, sfield + ".table",
+                       "a hinge with three free rotations takes linear springs only",
+                       "give stiffness and damping: K acts on the rotation vector");
+        if (sp.present && sp.neutral != 0.0)
+          diags->Error(sp.loc, sfield + ".neutral",
+                       "a hinge with three free rotations has its spring neutral at zero rotation",
+                       "remove neutral, or misalign the hinge points to move the neutral attitude");
+      }
     } else if (kinematics::SingularityMeasure(hs.sequence, hinge.coords[1].initial) < 1e-6) {
       diags->Error(hs.coordinates[1].loc, field + ".coordinates.theta2",
                    "initial theta2 is at the singularity of Euler sequence " +
@@ -460,6 +498,7 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
 
   CompileEnvironment(spec, &M, diags);  // sensors, loads, environment (compile_environment.cc)
   CompileWheels(spec, &M, diags);       // momentum wheels: auxiliary states (compile_wheels.cc)
+  CompileForceElements(spec, &M, diags);  // springs, tethers, bushings (compile_force_elements.cc)
   // Commanded hinge coordinates: target value and rate as auxiliary states after the wheels'.
   for (int k = 0; k < M.num_hinges(); ++k) {
     Hinge& h = M.hinges_[k];
@@ -576,7 +615,12 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
     std::vector<int> dependent;
     int rank = 0;
     if (C.size() > 0) {
-      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(C);
+      // The rates the user gave (non-zero) are kept: their columns are scaled down so that the
+      // pivoting picks them as dependent only when the loop leaves no other choice.
+      Eigen::MatrixXd C_pick = C;
+      for (int i = 0; i < M.num_u_; ++i)
+        if (u0(i) != 0.0) C_pick.col(i) *= 1e-6;
+      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(C_pick);
       qr.setThreshold(1e-9);
       rank = static_cast<int>(qr.rank());
       for (int i = 0; i < rank; ++i) dependent.push_back(qr.colsPermutation().indices()(i));
@@ -600,11 +644,17 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
                    "check prescribed rates in the loop");
       return nullptr;
     }
-    for (int i : dependent)
-      if (std::abs(u0(i) - u_user(i)) > 1e-12)
+    for (int i : dependent) {
+      if (std::abs(u0(i) - u_user(i)) <= 1e-9 * (1.0 + std::abs(u_user(i)))) continue;  // round-off
+      if (u_user(i) != 0.0)
+        diags->Warning(SourceLoc{spec.source_file}, M.speed_names_[i],
+                       "the given rate " + Num(u_user(i)) + " contradicts the other given rates "
+                           "of the closed loop; replaced by the consistent " + Num(u0(i)),
+                       "give rates only to as many coordinates as the loop has degrees of freedom");
+      else
         diags->Note(SourceLoc{spec.source_file}, M.speed_names_[i],
-                    "dependent rate: given " + Num(u_user(i)) + ", replaced by the consistent " +
-                        Num(u0(i)));
+                    "dependent rate set to " + Num(u0(i)) + " by the closed loop");
+    }
   }
   M.initial_state_.resize(M.num_states());
   M.initial_state_.head(M.num_q_) = q0;

@@ -33,12 +33,18 @@ struct SpringLaw {
   bool present = false;
   double stiffness = 0.0, damping = 0.0, neutral = 0.0;
   std::vector<double> table_x, table_force, table_energy;  ///< energy = integral of force dx
+  std::vector<double> damping_rate, damping_force;  ///< nonlinear damper table, or empty
 
   /// Generalized force on the coordinate (N or N m).
   double Force(double x, double x_dot) const;
   /// Potential energy stored (J).
   double Energy(double x) const;
 };
+
+/// SpringLaw of a spec, with its checks (table rows, increasing x); problems go to *diagnostics
+/// under `field`. core/model/model.cc.
+SpringLaw CompileSpringLaw(const SpringSpec& spec, const std::string& field,
+                           Diagnostics* diagnostics);
 
 struct CompiledCoordinate {
   CoordinateMode mode = CoordinateMode::kLocked;
@@ -52,6 +58,37 @@ struct CompiledCoordinate {
   CommandedSpec commanded;
   int aux_index = -1;
   int command_index = -1;
+};
+
+/// A generalized-force actuator along one speed: a free hinge coordinate (torque or force
+/// between the hinge's two bodies) or a modal coordinate (modal force), driven by the command
+/// control_command_names()[command_index] (docs/model-format.md "Hinge actuators";
+/// core/dynamics/generalized_inputs.h). The applied force is clamp(command, +-max); with a slew
+/// rate it is the first-order actuator state F' = clamp((clamp(u, +-max) - F)/time_constant,
+/// +-slew_rate) at y(aux_state_offset() + aux_index).
+struct ForceActuator {
+  int speed = -1;          ///< index into the full speed vector (Model::speed_names())
+  int command_index = -1;  ///< into Model::control_command_names()
+  double max = 0.0;        ///< N m or N (modal: N m); 0 = unlimited
+  double slew_rate = 0.0;  ///< N m/s or N/s; 0 = none (no actuator state)
+  double time_constant = 0.01;  ///< s, with a slew rate
+  int aux_index = -1;      ///< with a slew rate: the applied force's auxiliary state
+  bool declared = false;   ///< the model file gives an actuator spec for it
+};
+
+/// A controller input that is a function of the state alone (not a sensor, wheel or commanded
+/// coordinate): compiled only for the signals some controller reads.
+struct StateSignal {
+  enum class Kind {
+    kPosition,    ///< y(index): a position (hinge coordinate, quaternion component, xi)
+    kSpeed,       ///< u(index): a speed of the full speed vector (dependent ones included)
+    kEulerAngle,  ///< Euler angle `index` (0..2) of the quaternion hinge `hinge`
+    kMonitor,     ///< H_x H_y H_z L_x L_y L_z energy closure_error: `index` 0..7
+  };
+  int signal = -1;  ///< index into Model::control_signal_names()
+  Kind kind = Kind::kPosition;
+  int index = -1;
+  int hinge = -1;
 };
 
 /// A commanded coordinate: coordinate `coord` (0..5) of hinge `hinge`.
@@ -118,6 +155,21 @@ struct AppliedLoad {
   std::array<LoadFunction, 3> force;   ///< N
   std::array<LoadFunction, 3> torque;  ///< N m
   int command_index = -1;  ///< first of force_x..z, torque_x..z in Model::control_command_names()
+};
+
+/// A compiled force element (ForceElementSpec; core/dynamics/force_elements.h). Points as hinge
+/// points: body -1 = inertial, R_BP0 the triad of the point on its body.
+struct ForceElement {
+  std::string name;
+  ForceElementSpec::Type type = ForceElementSpec::Type::kSpring;
+  HingePoint from, to;
+  /// kSpring: law in the length l (x = l, neutral = free length, damping in l_dot); the
+  /// elastic tension is -law.Force(l, 0) + preload.
+  SpringLaw law;
+  double preload = 0.0;
+  bool tension_only = false;
+  Eigen::Matrix<double, 6, 6> K = Eigen::Matrix<double, 6, 6>::Zero();  ///< kBushing, symmetric
+  Eigen::Matrix<double, 6, 6> C = Eigen::Matrix<double, 6, 6>::Zero();  ///< kBushing
 };
 
 /// Compiled `environment:` (core/dynamics/environment.h).
@@ -233,6 +285,8 @@ class Model {
   const std::vector<Sensor>& sensors() const { return sensors_; }
   const Sensor& sensor(int i) const { return sensors_.at(i); }
   const std::vector<AppliedLoad>& loads() const { return loads_; }
+  /// Springs, tethers and bushings between points (core/dynamics/force_elements.h).
+  const std::vector<ForceElement>& force_elements() const { return force_elements_; }
   const Environment& environment() const { return environment_; }
   const std::vector<Surface>& surfaces() const { return surfaces_; }
   const std::vector<ThermalDeformation>& thermal() const { return thermal_; }
@@ -248,14 +302,29 @@ class Model {
   }
   /// y index of the first controller state.
   int control_state_offset() const {
-    return aux_state_offset() + num_wheel_states_ + 2 * static_cast<int>(commanded_coordinates_.size());
+    return aux_state_offset() + num_wheel_states_ +
+           2 * static_cast<int>(commanded_coordinates_.size()) + num_actuator_states_;
   }
+  /// Generalized-force actuators: one per free coordinate of a tree hinge and per modal
+  /// coordinate, in speed order (commands hinge.<h>.<coord>.torque / .force, hinge.<h>.w_x.torque
+  /// for quaternion hinges, body.<b>.xiK.force). The slew-limited ones have an auxiliary state
+  /// after the commanded coordinates' (before the controller states).
+  const std::vector<ForceActuator>& actuators() const { return actuators_; }
+  /// All state signals of control_signal_names() (after the commanded coordinates' signals).
+  const std::vector<StateSignal>& state_signals() const { return state_signals_; }
+  /// The state signals the controllers read (empty without controllers): only these are
+  /// computed at every right-hand side.
+  const std::vector<StateSignal>& control_state_signals() const { return control_state_signals_; }
   /// Inputs the controllers read: the sensor signals, then wheel.<name>.angle and .speed, then
-  /// hinge.<h>.<coord> and hinge.<h>.<coord>_dot of the commanded coordinates.
+  /// hinge.<h>.<coord> and hinge.<h>.<coord>_dot of the commanded coordinates, then the state
+  /// signals named as the results columns: every position (free hinge coordinates, quaternion
+  /// q_w..q_z, body.<b>.xiK), every speed (..._dot, w_x..w_z, dependent loop rates), the Euler
+  /// angles hinge.<h>.theta1..3 of quaternion hinges, H_x H_y H_z L_x L_y L_z energy
+  /// closure_error.
   const std::vector<std::string>& control_signal_names() const { return control_signal_names_; }
   /// Commands they may drive: wheel.<name>.torque, load.<name>.force_x .. torque_z (added to
   /// the model's own time functions), then hinge.<h>.<coord>.rate (or .acceleration) of the
-  /// commanded coordinates.
+  /// commanded coordinates, thermal.<b>.xiK, then the actuators() commands.
   const std::vector<std::string>& control_command_names() const { return control_command_names_; }
   /// Per sensor: does a controller read any of its signals (the sensor outputs computed at every
   /// right-hand side; all false without controllers).
@@ -268,7 +337,9 @@ class Model {
                                               Diagnostics*);
   friend void CompileEnvironment(const ModelSpec&, Model*, Diagnostics*);
   friend void CompileWheels(const ModelSpec&, Model*, Diagnostics*);
+  friend void CompileForceElements(const ModelSpec&, Model*, Diagnostics*);
   friend void CompileControllers(const ModelSpec&, Model*, Diagnostics*);
+  friend void CompileActuators(const ModelSpec&, Model*, Diagnostics*);
   std::string name_;
   std::vector<Body> bodies_;
   std::vector<Hinge> hinges_;
@@ -280,6 +351,7 @@ class Model {
   CompileOptions options_;
   std::vector<Sensor> sensors_;
   std::vector<AppliedLoad> loads_;
+  std::vector<ForceElement> force_elements_;
   Environment environment_;
   std::vector<Surface> surfaces_;
   std::vector<ThermalDeformation> thermal_;
@@ -290,6 +362,9 @@ class Model {
   Eigen::VectorXd aux_initial_state_;
   int num_wheel_states_ = 0;
   std::vector<CommandedCoordinateRef> commanded_coordinates_;
+  std::vector<ForceActuator> actuators_;
+  int num_actuator_states_ = 0;
+  std::vector<StateSignal> state_signals_, control_state_signals_;
   std::shared_ptr<const control::ControlSystem> control_;
   std::vector<std::string> control_signal_names_, control_command_names_;
   std::vector<bool> control_sensors_read_;
@@ -306,9 +381,16 @@ void CompileBodyPoint(const ModelSpec& spec, const Model& model, int body,
                       const HingePointSpec& ps, const std::string& field, HingePoint* point,
                       Diagnostics* diagnostics);
 
+/// Compiles spec.force_elements into *model (bodies compiled). core/model/compile_force_elements.cc.
+void CompileForceElements(const ModelSpec& spec, Model* model, Diagnostics* diagnostics);
+
 /// Compiles spec.wheels into *model (after CompileEnvironment: wheels sit at sensors) and appends
 /// their auxiliary states. core/model/compile_wheels.cc.
 void CompileWheels(const ModelSpec& spec, Model* model, Diagnostics* diagnostics);
+
+/// The generalized-force actuators (Model::actuators()) and their commands and states; called
+/// by CompileControllers. core/model/compile_controllers.cc.
+void CompileActuators(const ModelSpec& spec, Model* model, Diagnostics* diagnostics);
 
 /// Compiles spec.controllers against the model's signals and commands (after CompileWheels) and
 /// appends their continuous states. core/model/compile_controllers.cc.

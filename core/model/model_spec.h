@@ -30,6 +30,9 @@ struct SpringSpec {
   double damping = 0.0;    ///< N s/m or N m s/rad
   double neutral = 0.0;    ///< m or rad
   std::vector<double> table_x, table_force;  ///< nonlinear characteristic (restoring force at x)
+  /// Nonlinear damper (replaces `damping`): f = -damping_table(x_dot), rate in m/s or rad/s,
+  /// force in N or N m, interpolated linearly (linear beyond the ends). Empty: linear damping.
+  std::vector<double> damping_table_rate, damping_table_force;
   SourceLoc loc;
 };
 
@@ -50,6 +53,16 @@ struct CommandedSpec {
   SourceLoc loc;
 };
 
+/// A torque (theta) or force (x, y, z) actuator on a free coordinate, driven by the controller
+/// command hinge.<h>.<coord>.torque / .force (docs/model-format.md "Hinge actuators").
+struct ActuatorSpec {
+  bool present = false;
+  double max = 0.0;            ///< max_torque (N m) / max_force (N): saturation; 0 = none
+  double slew_rate = 0.0;      ///< N m/s or N/s: rate limit of the applied torque; 0 = none
+  double time_constant = 0.01; ///< s: first-order tracking of the slew-limited actuator state
+  SourceLoc loc;
+};
+
 /// One of the six relative coordinates of a hinge: theta1..3 (Euler angles, rad) or x, y, z
 /// (translation of q from p along the P triad, m).
 struct CoordinateSpec {
@@ -59,6 +72,7 @@ struct CoordinateSpec {
   TimeFunctionSpec prescribed;  ///< used when mode == kPrescribed
   CommandedSpec commanded;      ///< used when mode == kCommanded
   SpringSpec spring;
+  ActuatorSpec actuator;        ///< free coordinates only
   SourceLoc loc;
 };
 
@@ -129,6 +143,9 @@ struct FlexibleSpec {
   enum class Source { kModalIntegrals, kFiniteElement };
   Source source = Source::kModalIntegrals;
   int num_modes = 0;
+  /// `modes: [k1, k2, ...]` of a finite_element body: the 1-based mode-shape columns chosen,
+  /// increasing (empty for `modes: N`, the first N). The matrices here hold only those N modes.
+  std::vector<int> mode_numbers;
   ModalIntegralsSpec integrals;
   FiniteElementSpec fe;
   Eigen::MatrixXd stiffness;  ///< (N x N) modal [k]; omega^2 on the diagonal for normal modes
@@ -223,6 +240,31 @@ struct LoadSpec {
   Frame frame = Frame::kBody;
   std::array<LoadFunctionSpec, 3> force;   ///< N
   std::array<LoadFunctionSpec, 3> torque;  ///< N m
+  SourceLoc loc;
+};
+
+/// A force element between two points (docs/model-format.md "force_elements"): `from` and `to`
+/// are points on bodies or on "inertial" (position in B, orientation R_BP0 of the triad, FE node).
+///  kSpring: point-to-point spring-damper; tension T = preload + stiffness (l - free_length)
+///           (or table_tension(l)) + damping l_dot along the line from `from` to `to`
+///           (T > 0 pulls the points together); tension_only: T = max(T, 0) (a tether).
+///  kBushing: six-axis bushing on e = [phi; d] of the `to` triad relative to the `from` triad,
+///           along `from` (phi: rotation vector of R_FT, d: translation): wrench -K e - C e_dot.
+struct ForceElementSpec {
+  enum class Type { kSpring, kBushing };
+  std::string name;
+  Type type = Type::kSpring;
+  HingePointSpec from, to;
+  // kSpring
+  double stiffness = 0.0;    ///< N/m
+  double damping = 0.0;      ///< N s/m
+  double free_length = 0.0;  ///< m
+  double preload = 0.0;      ///< N, tension at the free length
+  std::vector<double> table_length, table_tension;  ///< m, N: tabulated law (replaces stiffness)
+  bool tension_only = false;
+  // kBushing: rows and columns [rx, ry, rz, x, y, z]
+  Eigen::Matrix<double, 6, 6> stiffness6 = Eigen::Matrix<double, 6, 6>::Zero();  ///< N m/rad, N/m
+  Eigen::Matrix<double, 6, 6> damping6 = Eigen::Matrix<double, 6, 6>::Zero();    ///< N m s/rad, N s/m
   SourceLoc loc;
 };
 
@@ -354,6 +396,7 @@ struct ModelSpec {
   SimulationSpec simulation;
   std::vector<SensorSpec> sensors;
   std::vector<LoadSpec> loads;
+  std::vector<ForceElementSpec> force_elements;  ///< docs/model-format.md "force_elements"
   EnvironmentSpec environment;
   std::vector<WheelSpec> wheels;
   std::vector<SurfaceSpec> surfaces;

@@ -42,6 +42,7 @@ std::string* NameOf(ModelSpec* spec, const SpecItem& item) {
     case SpecSection::kLoad: return &spec->loads[i].name;
     case SpecSection::kController: return &spec->controllers[i].name;
     case SpecSection::kSurface: return &spec->surfaces[i].name;
+    case SpecSection::kForceElement: return &spec->force_elements[i].name;
     case SpecSection::kControllerBlock: {
       const auto [c, b] = io::ControllerBlockOf(*spec, i);
       return &spec->controllers[c].blocks[b].name;
@@ -210,6 +211,9 @@ std::vector<SpecItem> DependentItems(const ModelSpec& spec, const SpecItem& item
         out.push_back({SpecSection::kSensor, static_cast<int>(s)});
         sensors.insert(spec.sensors[s].name);
       }
+    for (size_t f = 0; f < spec.force_elements.size(); ++f)  // force elements at the body
+      if (spec.force_elements[f].from.body == body || spec.force_elements[f].to.body == body)
+        out.push_back({SpecSection::kForceElement, static_cast<int>(f)});
   } else if (item.section == SpecSection::kSensor) {
     sensors.insert(spec.sensors.at(item.index).name);
   }
@@ -248,7 +252,7 @@ std::vector<std::string> RemoveItem(ModelSpec* spec, const SpecItem& item) {
   std::vector<SpecItem> all = DependentItems(*spec, item);
   all.insert(all.begin(), item);
   std::vector<std::string> removed;
-  std::set<int> bodies, hinges, sensors, wheels, loads, controllers, surfaces;
+  std::set<int> bodies, hinges, sensors, wheels, loads, controllers, surfaces, force_elements;
   std::set<std::string> sensor_names;
   for (const SpecItem& it : all) {
     removed.push_back(io::ItemPath(*spec, it));
@@ -266,6 +270,7 @@ std::vector<std::string> RemoveItem(ModelSpec* spec, const SpecItem& item) {
       case SpecSection::kLoad: loads.insert(it.index); break;
       case SpecSection::kController: controllers.insert(it.index); break;
       case SpecSection::kSurface: surfaces.insert(it.index); break;
+      case SpecSection::kForceElement: force_elements.insert(it.index); break;
       default: break;
     }
   }
@@ -283,6 +288,7 @@ std::vector<std::string> RemoveItem(ModelSpec* spec, const SpecItem& item) {
   EraseIndices(&spec->loads, loads);
   EraseIndices(&spec->controllers, controllers);
   EraseIndices(&spec->surfaces, surfaces);
+  EraseIndices(&spec->force_elements, force_elements);
   return removed;
 }
 
@@ -345,6 +351,10 @@ bool RenameItem(ModelSpec* spec, const SpecItem& item, const std::string& new_na
       rename(&h.q.body);
     }
     for (SensorSpec& s : spec->sensors) rename(&s.point.body);
+    for (ForceElementSpec& f : spec->force_elements) {
+      rename(&f.from.body);
+      rename(&f.to.body);
+    }
     for (ThermalSpec& t : spec->thermal) rename(&t.body);
   } else if (item.section == SpecSection::kSensor) {
     for (SensorSpec& s : spec->sensors) rename(&s.relative_to);

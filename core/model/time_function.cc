@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace flexdyn {
@@ -41,6 +42,13 @@ double TimeFunction::Value(double t) const {
   double v, r, a;
   Eval(t, &v, &r, &a);
   return v;
+}
+
+double TimeFunction::ValidUntil() const {
+  if (spec_.kind == TimeFunctionSpec::Kind::kTable &&
+      spec_.after_end == TimeFunctionSpec::AfterEnd::kError)
+    return spec_.table_time.back();
+  return std::numeric_limits<double>::infinity();
 }
 
 void TimeFunction::Eval(double t, double* value, double* rate, double* acceleration) const {
@@ -88,6 +96,15 @@ void TimeFunction::Eval(double t, double* value, double* rate, double* accelerat
       const std::vector<double>& ts = spec_.table_time;
       const std::vector<double>& ys = spec_.table_value;
       const size_t n = ts.size();
+      if (t >= ts.back() && spec_.after_end == TimeFunctionSpec::AfterEnd::kHoldRate) {
+        // On along the end tangent; the natural spline's end curvature is 0, so the
+        // acceleration stays continuous.
+        const double h = ts[n - 1] - ts[n - 2];
+        const double slope = (ys[n - 1] - ys[n - 2]) / h + h * spline_m_[n - 2] / 6.0;
+        v = ys.back() + slope * (t - ts.back());
+        r = slope;
+        break;
+      }
       if (t <= ts.front() || t >= ts.back()) {  // hold the end values, with the end slope zero
         v = t <= ts.front() ? ys.front() : ys.back();
         break;

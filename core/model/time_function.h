@@ -17,6 +17,9 @@ class TimeFunction {
   /// alpha(t), alpha_dot(t), alpha_ddot(t) in the coordinate's SI unit (rad or m) per s^k.
   void Eval(double t, double* value, double* rate, double* acceleration) const;
   double Value(double t) const;
+  /// The last table time when the table refuses to be evaluated past it (after_end: error),
+  /// else +infinity.
+  double ValidUntil() const;
 
  private:
   TimeFunctionSpec spec_;

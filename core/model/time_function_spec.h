@@ -21,7 +21,15 @@ struct TimeFunctionSpec {
                     ///< 1987 profile), then constant rate; angle starts at value0
     kTable,         ///< cubic-spline interpolation through (table_time, table_value)
   };
+  /// What a table does after its last row (docs/model-format.md "Prescribed motion").
+  enum class AfterEnd {
+    kUnspecified,  ///< as kHoldValue; Compile warns when the simulation goes past the table
+    kHoldValue,    ///< the last value, rate and acceleration 0 (the rate jumps to 0 there)
+    kHoldRate,     ///< continues at the spline's end rate (acceleration 0, continuous there)
+    kError,        ///< a run past the last row is refused before it starts
+  };
   Kind kind = Kind::kConstantRate;
+  AfterEnd after_end = AfterEnd::kUnspecified;  ///< tables only
   double value0 = 0.0;
   double rate = 0.0;
   std::vector<double> coefficients;
@@ -54,7 +62,7 @@ struct LoadFunctionSpec {
 /// of the other kinds, which an editor keeps for switching back). `loc` says where the function
 /// was read, not what it is, and is not compared.
 inline bool operator==(const TimeFunctionSpec& a, const TimeFunctionSpec& b) {
-  return a.kind == b.kind && a.value0 == b.value0 && a.rate == b.rate &&
+  return a.kind == b.kind && a.after_end == b.after_end && a.value0 == b.value0 && a.rate == b.rate &&
          a.coefficients == b.coefficients && a.offset == b.offset && a.amplitude == b.amplitude &&
          a.frequency == b.frequency && a.phase == b.phase && a.final_rate == b.final_rate &&
          a.duration == b.duration && a.table_time == b.table_time && a.table_value == b.table_value;

@@ -38,6 +38,7 @@ StateSpace DenseModalSystem(int n, unsigned seed) {
 }
 
 std::vector<double> LogGrid(double a, double b, int count) {
+  if (count == 1) return {a};
   std::vector<double> w;
   for (int i = 0; i < count; ++i) w.push_back(a * std::pow(b / a, static_cast<double>(i) / (count - 1)));
   return w;
@@ -58,6 +59,23 @@ void BM_LinearFrequencyResponse(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LinearFrequencyResponse)->Args({200, 1000})->Args({2000, 1000})->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// What `flexdyn-cli freqresp` computes for a channel, end to end: the poles, zeros and gain that
+// put the phase on its branch (CalcTransferFunction), then the Hessenberg evaluation at every
+// frequency (linear::CalcFrequencyResponse).
+void BM_LinearFrequencyResponseEndToEnd(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const int points = static_cast<int>(state.range(1));
+  const StateSpace sys = DenseModalSystem(n, 1);
+  const std::vector<double> w = LogGrid(0.01, 1000.0, points);
+  for (auto _ : state) {
+    const FrequencyResponse fr = CalcFrequencyResponse(sys, w);
+    benchmark::DoNotOptimize(fr.phase_deg.data());
+  }
+}
+BENCHMARK(BM_LinearFrequencyResponseEndToEnd)
+    ->Args({200, 1})->Args({200, 1000})->Args({2000, 1})->Args({2000, 1000})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Split of the above: reduction only, and one frequency point.
 void BM_LinearHessenbergReduction(benchmark::State& state) {

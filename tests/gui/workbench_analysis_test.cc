@@ -13,6 +13,8 @@
 #include <QStandardItemModel>
 #include <QTableView>
 #include <QTableWidget>
+#include <cmath>
+#include <limits>
 
 #include "app/workbench/analysis_docks.h"
 #include "app/workbench/eigen_panel.h"
@@ -58,7 +60,8 @@ QVector<QVector<double>> ParseCsv(const QString& text) {
   const QStringList lines = text.trimmed().split('\n');
   for (int i = 1; i < lines.size(); ++i) {
     QVector<double> row;
-    for (const QString& cell : lines[i].split(',')) row << cell.toDouble();
+    for (const QString& cell : lines[i].split(','))  // an empty cell (undefined zeta, tau): NaN
+      row << (cell.isEmpty() ? std::numeric_limits<double>::quiet_NaN() : cell.toDouble());
     rows << row;
   }
   return rows;
@@ -97,6 +100,10 @@ class WorkbenchAnalysisTest : public QObject {
     for (int r = 0; r < cli.size(); ++r) {
       const int columns[] = {EigenPanel::kRe, EigenPanel::kIm, EigenPanel::kWn, EigenPanel::kFreq, EigenPanel::kZeta};
       for (int k = 0; k < 5; ++k) {
+        if (std::isnan(cli[r][k])) {  // undefined: an empty cell in both
+          QVERIFY2(table->item(r, columns[k])->text().isEmpty(), qPrintable(QString("row %1 column %2").arg(r).arg(k)));
+          continue;
+        }
         const double shown = table->item(r, columns[k])->data(Qt::UserRole + 1).toDouble();
         QVERIFY2(Near(shown, cli[r][k]), qPrintable(QString("row %1 column %2: %3 vs %4")
                                                         .arg(r).arg(k).arg(shown).arg(cli[r][k])));

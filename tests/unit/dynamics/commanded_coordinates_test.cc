@@ -117,8 +117,10 @@ TEST(CommandedCoordinatesTest, StateDerivativeMatchesPrescribedPath) {
     y(aux + 1) = rate;
     Workspace ws_c(*commanded), ws_p(*prescribed);
     // The command that gives `accel`: u itself, or the rate u with (u - rate) / tau = accel.
-    ws_c.command_inputs = Eigen::VectorXd::Constant(1, rate_servo ? rate + 0.25 * accel : accel);
-    ASSERT_EQ(commanded->control_command_names().size(), 1u);
+    // Commands: the commanded coordinate's, then the generalized-force actuators (left at 0).
+    ASSERT_EQ(commanded->control_command_names().size(), 1u + commanded->actuators().size());
+    ws_c.command_inputs = Eigen::VectorXd::Zero(static_cast<int>(commanded->control_command_names().size()));
+    ws_c.command_inputs(0) = rate_servo ? rate + 0.25 * accel : accel;
     Eigen::VectorXd ydot_c, ydot_p;
     ASSERT_TRUE(CalcStateDerivative(*commanded, t, y, &ws_c, &ydot_c).ok);
     ASSERT_TRUE(CalcStateDerivative(*prescribed, t, y.head(n), &ws_p, &ydot_p).ok);

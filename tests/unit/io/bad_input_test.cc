@@ -129,7 +129,9 @@ TEST(BadInputTest, StepsAtTheTimeResolutionAreAccepted) {
   const double resolution = integration::TimeResolution(10.0);
   EXPECT_DOUBLE_EQ(resolution, 100.0 * std::numeric_limits<double>::epsilon() * 10.0);
   const double below = std::nextafter(resolution, 0.0);
-  for (const char* key : {"output_step", "max_step"}) {
+  // (output_step meets the row bound first: see OutputRowsAreBounded; below the resolution it
+  // is the resolution that is reported, as for max_step.)
+  for (const char* key : {"max_step"}) {
     const std::string at =
         std::string("  t_end: 10\n  ") + key + ": " + FormatNumber(resolution) + "\n";
     const Diagnostics ok = ReadTumblerWith(at);
@@ -140,6 +142,28 @@ TEST(BadInputTest, StepsAtTheTimeResolutionAreAccepted) {
     EXPECT_ERROR(bad, kTextPath, 8, 0, std::string("simulation.") + key,
                  "below the time resolution");
   }
+  const Diagnostics tiny = ReadTumblerWith("  t_end: 10\n  output_step: " + FormatNumber(below) + "\n");
+  EXPECT_ERROR(tiny, kTextPath, 8, 0, "simulation.output_step", "below the time resolution");
+}
+
+TEST(BadInputTest, OutputRowsAreBounded) {
+  // t_end / output_step <= kMaxOutputRows (1e8): 1 s / 1e-8 s is exactly 1e8 rows, accepted; the
+  // next double below 1e-8 s gives 1e8 rows and a bit: refused at output_step, with the smallest
+  // acceptable step in the hint.
+  ASSERT_EQ(integration::kMaxOutputRows, 1e8);
+  EXPECT_FALSE(ReadTumblerWith("  t_end: 1\n  output_step: 1e-8\n").has_errors());
+  const double below = std::nextafter(1e-8, 0.0);
+  const Diagnostics d = ReadTumblerWith("  t_end: 1\n  output_step: " + FormatNumber(below) + "\n");
+  EXPECT_EQ(d.num_errors(), 1) << d.FormatAll();
+  const Diagnostic* e = FindError(d, kTextPath, 8, 16, "simulation.output_step",
+                                  "output rows up to t_end = 1 s, more than the 1e+08");
+  ASSERT_NE(e, nullptr) << d.FormatAll();
+  EXPECT_NE(e->hint.find("give output_step >= 1e-08 s"), std::string::npos) << e->hint;
+  // A long t_end with the default step: reported at t_end.
+  const Diagnostics long_run = ReadTumblerWith("  t_end: 1e7 s\n  output_step: 0.01\n");
+  EXPECT_ERROR(long_run, kTextPath, 8, 16, "simulation.output_step", "1e+09 output rows");
+  const Diagnostics default_step = ReadTumblerWith("  t_end: 1e7 s\n");
+  EXPECT_ERROR(default_step, kTextPath, 7, 10, "simulation.t_end", "output_step 0.01 s gives");
 }
 
 TEST(BadInputTest, HugeTEndWithTheDefaultOutputStepIsAnErrorAtTEnd) {
@@ -149,7 +173,7 @@ TEST(BadInputTest, HugeTEndWithTheDefaultOutputStepIsAnErrorAtTEnd) {
   EXPECT_ERROR(d, kTextPath, 7, 10, "simulation.t_end",
                "output_step 0.01 s is below the time resolution at t_end = 1e+18 s");
   // Given steps long enough: accepted.
-  EXPECT_FALSE(ReadTumblerWith("  t_end: 1e18 s\n  output_step: 1e5 s\n").has_errors());
+  EXPECT_FALSE(ReadTumblerWith("  t_end: 1e18 s\n  output_step: 1e11 s\n").has_errors());
   // A wrong t_end is reported once, not again through the steps.
   const Diagnostics wrong = ReadTumblerWith("  t_end: -1e18 s\n  output_step: 1e-30\n");
   EXPECT_EQ(wrong.num_errors(), 1) << wrong.FormatAll();
@@ -306,6 +330,9 @@ TEST(BadInputTest, CliRejectsBadSimulateValues) {
       {"--max-step -1", "--max-step: max_step must not be negative, got -1 s"},
       {"--max-step 1e-300", "--max-step: max_step 1e-300 s is below the time resolution"},
       {"--t-end 1e6 --max-step 1e-12", "--max-step: max_step 1e-12 s is below the time resolution"},
+      // More than integration::kMaxOutputRows (1e8) rows, blamed on the option given.
+      {"--t-end 100 --output-step 1e-7", "--output-step: output_step 1e-07 s gives 1e+09 output rows"},
+      {"--t-end 1e8", "--t-end: output_step 0.1 s gives 1e+09 output rows up to t_end = 1e+08 s"},
   };
   for (const Case& c : cases) {
     std::string output;

@@ -49,10 +49,10 @@ TEST(Modes, DerivedQuantitiesAndEigenvectors) {
   const StateSpace sc = test::MakeFlexibleSpacecraft(3.0, 2.0, 0.05, 0.7, -0.4);
   const std::vector<Mode> modes = CalcModes(sc);
   ASSERT_EQ(modes.size(), 4u);
-  // rigid-body modes first (wn = 0, zeta = -1 by the MATLAB damp convention)
+  // rigid-body modes first (wn = 0: zeta and the time constant undefined, NaN)
   EXPECT_EQ(modes[0].wn_rad_s, 0.0);
-  EXPECT_EQ(modes[0].zeta, -1.0);
-  EXPECT_TRUE(std::isinf(modes[0].time_constant_s));
+  EXPECT_TRUE(std::isnan(modes[0].zeta));
+  EXPECT_TRUE(std::isnan(modes[0].time_constant_s));
   const Mode& flex = modes[3];
   EXPECT_NEAR(flex.wn_rad_s, 2.0, 1e-14);
   EXPECT_NEAR(flex.zeta, 0.05, 1e-14);
@@ -93,6 +93,24 @@ TEST(DescribeModeOwnerTest, NamesTheBodyOrHingeOfTheDominantState) {
   EXPECT_EQ(DescribeModeOwner(mode, names), "controller acs");
   EXPECT_EQ(DescribeModeOwner(mode, {"x1", "x2", "x3", "x4"}), "x4");
   EXPECT_EQ(DescribeModeOwner(mode, {"x1"}), "");  // no eigenvector of that size
+}
+
+TEST(Modes, TimeConstantOnlyForDecayingModesAndZetaUndefinedAtZero) {
+  const Mode stable = MakeMode({-2.0, 0.0});
+  EXPECT_EQ(stable.time_constant_s, 0.5);
+  EXPECT_EQ(stable.zeta, 1.0);
+  const Mode pair = MakeMode({-0.3, 4.0});
+  EXPECT_NEAR(pair.time_constant_s, 1.0 / 0.3, 1e-15);
+  EXPECT_NEAR(pair.zeta, 0.3 / std::abs(std::complex<double>(-0.3, 4.0)), 1e-15);
+  const Mode unstable = MakeMode({0.5, 0.0});
+  EXPECT_TRUE(std::isnan(unstable.time_constant_s));
+  EXPECT_EQ(unstable.zeta, -1.0);
+  const Mode undamped = MakeMode({0.0, 3.0});
+  EXPECT_TRUE(std::isnan(undamped.time_constant_s));
+  EXPECT_EQ(undamped.zeta, 0.0);
+  const Mode zero = MakeMode({0.0, 0.0});
+  EXPECT_TRUE(std::isnan(zero.zeta));
+  EXPECT_TRUE(std::isnan(zero.time_constant_s));
 }
 
 }  // namespace

@@ -169,7 +169,7 @@ TEST(StateSpaceFile, MatErrorsAreDiagnosed) {
   WriteFile(path, "not a mat file");
   Diagnostics d2;
   EXPECT_FALSE(ReadStateSpaceMat(path, &sys, &d2));
-  EXPECT_NE(d2.FormatAll().find("not a MATLAB Level 5 MAT-file"), std::string::npos);
+  EXPECT_NE(d2.FormatAll().find("not a MAT-file"), std::string::npos) << d2.FormatAll();
   // A present but not B
   WriteFile(path, Header(false) + Int8Matrix(false, "A", 1, 1, {-1}));
   Diagnostics d3;

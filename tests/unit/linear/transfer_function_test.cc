@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/linear/polynomial_realization.h"
 #include "unit/linear/linear_test_util.h"
 
 namespace flexdyn::linear {
@@ -77,6 +78,41 @@ TEST(TransferFunction, UndampedPoleIsTheLimitOfLightDamping) {
 TEST(TransferFunction, RejectsMimoSelection) {
   const StateSpace sys = test::MakeRandomSystem(3, 2, 1, 5);
   EXPECT_THROW(CalcTransferFunction(sys), std::invalid_argument);
+}
+
+TEST(TransferFunction, BodeFormFactorsOfAKnownTransferFunction) {
+  // G = 10 (s + 2)(s - 4) / (s (s + 5)(s^2 + 2 s + 100)), by hand in the form of CR-144020 III-69:
+  //   K = 10 (2)(-4) / (5 * 100) = -0.16,  one integrator,
+  //   numerator (1 + 0.5 s)(1 - 0.25 s), denominator (1 + 0.2 s)(1 + 2 (0.1) s/10 + s^2/100).
+  const StateSpace sys = RealizePolynomialTransferFunction({-80, -20, 10}, {0, 500, 110, 7, 1});
+  const BodeForm form = CalcBodeForm(CalcTransferFunction(sys));
+  EXPECT_NEAR(form.gain, -0.16, 1e-13);
+  EXPECT_EQ(form.num_origin_poles, 1);
+  EXPECT_EQ(form.num_origin_zeros, 0);
+  ASSERT_EQ(form.numerator.size(), 2u);
+  EXPECT_EQ(form.numerator[0].order, 1);
+  EXPECT_NEAR(form.numerator[0].tau_s, 0.5, 1e-12);
+  EXPECT_NEAR(form.numerator[0].corner_rad_s, 2.0, 1e-12);
+  EXPECT_EQ(form.numerator[1].order, 1);
+  EXPECT_NEAR(form.numerator[1].tau_s, -0.25, 1e-12);  // right-half-plane zero
+  ASSERT_EQ(form.denominator.size(), 2u);
+  EXPECT_EQ(form.denominator[0].order, 1);
+  EXPECT_NEAR(form.denominator[0].tau_s, 0.2, 1e-12);
+  EXPECT_EQ(form.denominator[1].order, 2);
+  EXPECT_NEAR(form.denominator[1].wn_rad_s, 10.0, 1e-12);
+  EXPECT_NEAR(form.denominator[1].zeta, 0.1, 1e-12);
+  EXPECT_GT(form.denominator[1].root.imag(), 0.0);
+  EXPECT_EQ(FormatBodeForm(form), "-0.16 (1 + 0.5 s)(1 - 0.25 s) / (s(1 + 0.2 s)(1 + 0.02 s + s^2/100))");
+  // the product of the factors is G
+  for (const cd s : {cd(0.3, 1.1), cd(0.0, 9.0)}) {
+    cd g = form.gain / s;
+    for (const BodeFactor& f : form.numerator) g *= 1.0 + f.tau_s * s;
+    g /= 1.0 + form.denominator[0].tau_s * s;
+    const BodeFactor& q = form.denominator[1];
+    g /= 1.0 + 2.0 * q.zeta * s / q.wn_rad_s + s * s / (q.wn_rad_s * q.wn_rad_s);
+    const cd ref = test::EvalDense(sys, s);
+    EXPECT_LT(std::abs(g - ref), 1e-12 * std::abs(ref));
+  }
 }
 
 }  // namespace

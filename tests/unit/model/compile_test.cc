@@ -41,7 +41,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"contradictory_loop.yaml", "hinges[", "contradict each other", true},
         BadCase{"q_on_inertial.yaml", "hinges[backwards].q.body", "must be on a body", true},
         BadCase{"first_hinge_not_inertial.yaml", "hinges[ab].p.body", "first hinge must", true},
-        BadCase{"spring_on_quaternion.yaml", "coordinates.theta2.spring", "not supported", true},
+        BadCase{"spring_on_quaternion.yaml", "coordinates.theta2.spring.table", "linear springs only", true},
         BadCase{"singular_initial_euler.yaml", "coordinates.theta2", "singularity", true}));
 
 }  // namespace

@@ -13,6 +13,8 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/integration/simulator.h"
 #include "core/io/model_file.h"
@@ -255,6 +257,41 @@ TEST(BadInputRunTest, OutputStepLongerThanTEndStillReachesTEnd) {
   EXPECT_EQ(run.status, 0) << run.output;
   ASSERT_EQ(table.num_rows(), 2) << run.output;
   EXPECT_EQ(table.column("t")[1], 1e-20);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The model-file reproducers, verbatim (data/): an error at file:line:column naming the field,
+// exit status 1 for `validate` and `simulate`, before any run (no rows, no output file, no .part).
+
+TEST(BadInputRunTest, ReproducerModelFilesAreErrorsAtFileAndLine) {
+  struct Case {
+    std::string file;
+    std::string where;  // after the path: ":line:column: error: field: message"
+  };
+  const std::vector<Case> cases = {
+      {"two_documents.yaml", ":29:1: error: a second YAML document starts here"},
+      {"output_step_overflow.yaml",
+       ":13:16: error: simulation.output_step: output_step 1e-30 s is below the time resolution"},
+      {"max_step_1e-300.yaml",
+       ":12:13: error: simulation.max_step: max_step 1e-300 s is below the time resolution"},
+      {"empty_side_file.yaml",
+       ":15:28: error: bodies[bus].center_of_mass: side file 'empty.txt' (" + DataPath("empty.txt") +
+           "): side file holds no numbers"},
+  };
+  for (const Case& c : cases) {
+    const std::string model = DataPath(c.file);
+    const std::string csv = test::ScratchPath("bad_input_reproducer_" + c.file + ".csv");
+    std::remove(csv.c_str());
+    for (const std::string& args :
+         {"validate '" + model + "'", "simulate '" + model + "' --out '" + csv + "'"}) {
+      const CliRun run = RunCliBounded(args);
+      EXPECT_EQ(run.status, 1) << args << "\n" << run.output;
+      EXPECT_NE(run.output.find(model + c.where), std::string::npos) << args << "\n" << run.output;
+      EXPECT_EQ(run.output.find("rows written"), std::string::npos) << args << "\n" << run.output;
+    }
+    std::ifstream written(csv);
+    EXPECT_FALSE(written.good()) << csv << " was written";
+  }
 }
 
 }  // namespace

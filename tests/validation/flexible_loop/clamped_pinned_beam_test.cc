@@ -120,7 +120,7 @@ std::vector<EigRow> RunEig(const std::string& model) {
     std::stringstream cells(line);
     std::string cell;
     while (std::getline(cells, cell, ',')) v.push_back(std::strtod(cell.c_str(), nullptr));
-    if (v.size() == 5 && v[1] > 0) rows.push_back({v[0], v[1], v[2], v[4]});
+    if (v.size() >= 5 && v[1] > 0) rows.push_back({v[0], v[1], v[2], v[4]});  // 6th: tau_s
   }
   std::sort(rows.begin(), rows.end(), [](const EigRow& a, const EigRow& b) { return a.wn < b.wn; });
   return rows;

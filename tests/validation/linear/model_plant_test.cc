@@ -484,7 +484,7 @@ TEST(ModelPlant, CliEigOnModelAtEquilibrium) {
   std::istringstream in(out);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line.substr(0, 28), "re,im,wn_rad_s,freq_Hz,zeta") << out;
+  EXPECT_EQ(line, "re,im,wn_rad_s,freq_Hz,zeta,tau_s") << out;
   std::vector<double> wn;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;

@@ -96,9 +96,9 @@ TEST(TwoMass, CliOnCommittedFiles) {
   std::string out2;
   ASSERT_EQ(test::RunCli("tf --ss " + prefix + " --input 1 --output 3", &out2), 0) << out2;
   EXPECT_EQ(YAML::Load(out2)["root_gain"].as<double>(), j["root_gain"].as<double>());
-  // eig: rigid-body pair and the flexible pair, CSV re,im,wn_rad_s,freq_Hz,zeta
+  // eig: rigid-body pair and the flexible pair, CSV re,im,wn_rad_s,freq_Hz,zeta,tau_s
   ASSERT_EQ(test::RunCli("eig --ss " + prefix, &out), 0) << out;
-  EXPECT_EQ(out.substr(0, out.find('\n')), "re,im,wn_rad_s,freq_Hz,zeta");
+  EXPECT_EQ(out.substr(0, out.find('\n')), "re,im,wn_rad_s,freq_Hz,zeta,tau_s");
   const Eigen::VectorXcd pf = test::QuadraticRoots(m1 * m2, c * (m1 + m2), k * (m1 + m2));
   std::istringstream csv(out);
   std::string line;

@@ -10,4 +10,5 @@ hinges:
     q: {body: bus}
     type: spherical
     coordinates:
-      theta2: {spring: {stiffness: 10}}
+      # Quaternion hinges take linear rotation-vector springs only (docs/model-format.md "Springs").
+      theta2: {spring: {table: [[-1, -10], [1, 10]]}}
