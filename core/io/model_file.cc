@@ -7,6 +7,8 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -362,6 +364,7 @@ class ModelReader {
   bool ExpandJointType(const MapFields& fields, const HingeSpec& hinge,
                        std::array<CoordinateSpec, 6>* coordinates);
   void ReadCoordinate(const Item& item, int i, CoordinateSpec* coordinate);
+  void ReadInitialAttitude(const MapFields& fields, HingeSpec* hinge);
   void ReadSpring(const Item& item, int i, SpringSpec* spring);
   void ReadActuator(const Item& item, int i, ActuatorSpec* actuator);
   void ReadCommanded(const MapFields& f, const Item& item, int i, CommandedSpec* commanded);
@@ -1174,7 +1177,9 @@ void ModelReader::ReadHinge(const Item& raw_item, size_t index, HingeSpec* hinge
   if (name_node.IsDefined() && name_node.IsScalar() && IsValidName(name_node.Scalar())) {
     item.field = "hinges[" + name_node.Scalar() + "]";
   }
-  const MapFields f(&r_, item, {"name", "p", "q", "sequence", "type", "axis", "coordinates"},
+  const MapFields f(&r_, item,
+                    {"name", "p", "q", "sequence", "type", "axis", "coordinates",
+                     "initial_attitude", "initial_rates"},
                     "a hinge");
   if (!f.ok()) return;
   if (const Item* name = f.Find("name")) {
@@ -1233,6 +1238,62 @@ void ModelReader::ReadHinge(const Item& raw_item, size_t index, HingeSpec* hinge
     }
   }
   hinge->coordinates = coordinates;
+  ReadInitialAttitude(f, hinge);
+}
+
+// initial_attitude: {quaternion: [w, x, y, z]} or a rotation as for misalignment (matrix, or
+// sequence + angles); initial_rates: [w_x, w_y, w_z] along Q. They replace the theta values.
+void ModelReader::ReadInitialAttitude(const MapFields& f, HingeSpec* hinge) {
+  auto given_thetas = [&](bool rates) {
+    for (int i = 0; i < 3; ++i)
+      if ((rates ? hinge->coordinates[i].rate : hinge->coordinates[i].initial) != 0.0) return true;
+    return false;
+  };
+  if (const Item* a = f.Find("initial_attitude")) {
+    const YAML::Node& node = a->node;
+    Eigen::Vector4d q;
+    bool ok = false;
+    if (node.IsMap() && node["quaternion"]) {
+      if (node.size() != 1) {
+        r_.Error(*a, "give either quaternion or a rotation (matrix, or sequence and angles), not both");
+      } else {
+        const Item qi = r_.Child(node["quaternion"], a->field + ".quaternion");
+        if (r_.FixedVector(qi, kDimensionless, 4, q.data())) {
+          if (std::abs(q.norm() - 1.0) > 1e-6) {
+            r_.Error(qi, "quaternion [w, x, y, z] has norm " + FormatNumber(q.norm()) +
+                             ", not 1", "give a unit quaternion (to 1e-6; it is normalized)");
+          } else {
+            q.normalize();
+            ok = true;
+          }
+        }
+      }
+    } else {
+      Eigen::Matrix3d R_PQ;
+      if (r_.Rotation(*a, "initial_attitude", &R_PQ)) {
+        const Eigen::Quaterniond qe(R_PQ);
+        q << qe.w(), qe.x(), qe.y(), qe.z();
+        ok = true;
+      }
+    }
+    if (ok && given_thetas(false)) {
+      r_.Error(*a, "initial_attitude and theta initial values both given",
+               "give the attitude once: initial_attitude, or theta1..3 initial");
+    } else if (ok) {
+      hinge->initial_quaternion = q;
+    }
+  }
+  if (const Item* w = f.Find("initial_rates")) {
+    Eigen::Vector3d w_PQ_Q;
+    if (r_.FixedVector(*w, kAngularRate, 3, w_PQ_Q.data())) {
+      if (given_thetas(true)) {
+        r_.Error(*w, "initial_rates and theta rates both given",
+                 "give the rates once: initial_rates (w_PQ along Q), or theta1..3 rate");
+      } else {
+        hinge->initial_rates_Q = w_PQ_Q;
+      }
+    }
+  }
 }
 
 bool ModelReader::ExpandJointType(const MapFields& f, const HingeSpec& hinge,
@@ -1984,6 +2045,16 @@ void EmitHinge(YAML::Emitter& out, const HingeSpec& h) {
       EmitCoordinate(out, h.coordinates[i], i < 3);
     }
     out << YAML::EndMap;
+  }
+  if (h.initial_quaternion) {
+    out << YAML::Key << "initial_attitude" << YAML::Value << YAML::Flow << YAML::BeginMap
+        << YAML::Key << "quaternion" << YAML::Value;
+    EmitVector(out, *h.initial_quaternion);
+    out << YAML::EndMap;
+  }
+  if (h.initial_rates_Q) {
+    out << YAML::Key << "initial_rates" << YAML::Value;
+    EmitVector(out, *h.initial_rates_Q);
   }
   out << YAML::EndMap;
 }

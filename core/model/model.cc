@@ -525,12 +525,23 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
   for (int k : M.tree_order_) {
     const Hinge& h = M.hinges_[k];
     int qs = h.q_offset, us = h.u_offset;
+    const HingeSpec& hs = spec.hinges[static_cast<size_t>(k)];
+    if (!h.quaternion && (hs.initial_quaternion || hs.initial_rates_Q)) {
+      diags->Error(hs.loc, "hinges[" + h.name + "]." +
+                               (hs.initial_quaternion ? "initial_attitude" : "initial_rates"),
+                   "only a hinge with three free rotations (spherical, free: quaternion "
+                   "attitude) takes an initial attitude or body rates",
+                   "give theta1..3 initial and rate for this hinge");
+    }
     if (h.quaternion) {
       const Eigen::Vector3d theta(h.coords[0].initial, h.coords[1].initial, h.coords[2].initial);
       const Eigen::Vector3d rate(h.coords[0].rate, h.coords[1].rate, h.coords[2].rate);
       const Eigen::Quaterniond q(kinematics::CalcRotationMatrix<double>(h.sequence, theta));
       q0.segment<4>(qs) << q.w(), q.x(), q.y(), q.z();
       u0.segment<3>(us) = kinematics::CalcPi<double>(h.sequence, theta) * rate;
+      // Given directly: no Euler angles, so no gimbal lock (HingeSpec::initial_quaternion).
+      if (hs.initial_quaternion) q0.segment<4>(qs) = *hs.initial_quaternion;
+      if (hs.initial_rates_Q) u0.segment<3>(us) = *hs.initial_rates_Q;
       qs += 4;
       us += 3;
     }

@@ -95,6 +95,12 @@ struct HingeSpec {
   HingePointSpec p, q;
   kinematics::EulerSequence sequence = kinematics::EulerSequence::k123;
   std::array<CoordinateSpec, 6> coordinates;  ///< theta1, theta2, theta3, x, y, z
+  /// Hinges with three free rotations (quaternion attitude) only, in place of the theta initial
+  /// values and rates (docs/model-format.md "Initial attitude"): R_PQ at t = 0 as a unit
+  /// quaternion (w, x, y, z), and the relative angular velocity w_PQ_Q, rad/s (the results'
+  /// hinge.<h>.w_x .. w_z columns). No Euler-angle singularity on the way in.
+  std::optional<Eigen::Vector4d> initial_quaternion;
+  std::optional<Eigen::Vector3d> initial_rates_Q;
   SourceLoc loc;
 };
 
