@@ -164,7 +164,12 @@ QWidget* PropertyForm::makeEditor(const io::FieldDescriptor& field, const ModelS
     }
   }
   editor->setToolTip(QString::fromStdString(field.help));
-  if (!field.set) editor->setEnabled(false);  // read-only (e.g. the mode count of FE data)
+  // Read-only (e.g. the mode count of FE data, a hinge's R_PQ converted): text stays readable
+  // and selectable; other editors are disabled.
+  if (!field.set) {
+    if (auto* line = qobject_cast<QLineEdit*>(editor)) line->setReadOnly(true);
+    else editor->setEnabled(false);
+  }
   editor->setObjectName(editor->objectName().isEmpty() ? QString::fromStdString(field.key)
                                                        : editor->objectName());
   return editor;

@@ -28,6 +28,19 @@ QString ListHint(const std::string& type, const QString& unit) {
   return QString("t0, v0; t1, v1; ...  (s, %1)").arg(unit);
 }
 
+using AfterEnd = TimeFunctionSpec::AfterEnd;
+
+// The after_end choices of a prescribed table, as the model file names them; "not given" first.
+const std::vector<std::pair<AfterEnd, QString>>& AfterEndChoices() {
+  static const std::vector<std::pair<AfterEnd, QString>> choices = {
+      {AfterEnd::kUnspecified, "not given (as hold_value, with a warning)"},
+      {AfterEnd::kHoldValue, "hold_value"},
+      {AfterEnd::kHoldRate, "hold_rate"},
+      {AfterEnd::kError, "error"},
+  };
+  return choices;
+}
+
 }  // namespace
 
 TimeFunctionEditor::TimeFunctionEditor(const io::FieldDescriptor* field, QWidget* parent)
@@ -90,6 +103,8 @@ void TimeFunctionEditor::buildRows() {
   delete rows_;  // before params_ changes: the boxes hold pointers into it
   boxes_.clear();
   list_ = nullptr;
+  after_end_ = nullptr;
+  after_end_note_ = nullptr;
   type_ = io::FunctionType(value_);
   params_ = io::FunctionParameters(type_, field_->dimension);
   {
@@ -133,6 +148,23 @@ void TimeFunctionEditor::buildRows() {
     connect(list_, &QLineEdit::editingFinished, this, &TimeFunctionEditor::onListEditingFinished);
     form->addRow(new QLabel(list_key == "table" ? "Table" : "Coefficients"), list_);
   }
+  if (type_ == "table" && std::holds_alternative<TimeFunctionSpec>(value_)) {
+    after_end_ = new QComboBox;
+    after_end_->setObjectName("after_end");
+    after_end_->setToolTip("after_end: what the coordinate does after the table's last time "
+                           "(hold_value: last value, rate 0; hold_rate: on at the end rate; "
+                           "error: a run past the table is refused)");
+    for (const auto& [choice, text] : AfterEndChoices()) after_end_->addItem(text, static_cast<int>(choice));
+    connect(after_end_, qOverload<int>(&QComboBox::activated), this, &TimeFunctionEditor::onAfterEndActivated);
+    auto* label = new QLabel("After end");
+    label->setToolTip(after_end_->toolTip());
+    form->addRow(label, after_end_);
+    after_end_note_ = new QLabel;
+    after_end_note_->setObjectName("afterEndNote");
+    after_end_note_->setWordWrap(true);
+    after_end_note_->setStyleSheet("QLabel { color: #8a5a00; }");
+    form->addRow(after_end_note_);
+  }
   static_cast<QVBoxLayout*>(layout())->insertWidget(1, rows_);
   rows_->setVisible(!params_.empty() || list_ != nullptr);
   updateRows();
@@ -148,9 +180,47 @@ void TimeFunctionEditor::updateRows() {
     list_->setText(QString::fromStdString(io::FormatFunctionList(value_)));
     markList(QString());
   }
+  if (after_end_) {
+    const QSignalBlocker block(after_end_);
+    after_end_->setCurrentIndex(after_end_->findData(static_cast<int>(std::get<TimeFunctionSpec>(value_).after_end)));
+  }
+  updateAfterEndNote();
+}
+
+QString TimeFunctionEditor::afterEndNote() const {
+  const auto* f = std::get_if<TimeFunctionSpec>(&value_);
+  if (f == nullptr || f->kind != TimeFunctionSpec::Kind::kTable || f->table_time.empty() ||
+      !(t_end_ > f->table_time.back()))
+    return QString();
+  const QString end = QString::number(f->table_time.back(), 'g', 6);
+  const QString t_end = QString::number(t_end_, 'g', 6);
+  if (f->after_end == AfterEnd::kUnspecified)
+    return QString("Not given: after t = %1 s the last value is held (rate 0), and the model "
+                   "warns because t_end = %2 s is past the table. Choose hold_value to say so.")
+        .arg(end, t_end);
+  if (f->after_end == AfterEnd::kError)
+    return QString("A run past t = %1 s is refused: t_end = %2 s is past the table.").arg(end, t_end);
+  return QString();
+}
+
+void TimeFunctionEditor::updateAfterEndNote() {
+  if (!after_end_note_) return;
+  const QString note = afterEndNote();
+  after_end_note_->setText(note);
+  after_end_note_->setVisible(!note.isEmpty());
+}
+
+void TimeFunctionEditor::onAfterEndActivated(int index) {
+  io::FieldValue next = value_;
+  std::get<TimeFunctionSpec>(next).after_end = static_cast<AfterEnd>(after_end_->itemData(index).toInt());
+  if (next == value_) return;
+  value_ = next;
+  updatePreview();
+  emit valueEdited(value_, 0);
 }
 
 void TimeFunctionEditor::updatePreview() {
+  updateAfterEndNote();  // it depends on the table's end and t_end, as the preview does
   // A constant needs no picture; every other type shows its samples or the core's message.
   const bool constant = type_ == "constant";
   FunctionSamples samples;

@@ -3,9 +3,10 @@
 // wheel torque; kTimeFunction: prescribed hinge motion): the model file's `type:` in a combo
 // box, the chosen type's parameters as QuantitySpinBox rows (typed units such as "5 deg" or
 // "0.5 Hz" converted by the reader's code), its list (polynomial coefficients, table rows) as
-// one line of text, and a small preview of the function over [0, t_end]. Rows and units come
-// from core/io/function_fields.h; the preview plots samples the core evaluated
-// (core/model/function_samples.h), or the core's message if the function is inconsistent.
+// one line of text, a prescribed table's `after_end` choice, and a small preview of the function
+// over [0, t_end]. Rows and units come from core/io/function_fields.h; the preview plots
+// samples the core evaluated (core/model/function_samples.h), or the core's message if the
+// function is inconsistent.
 // The editor reports edits through valueEdited() and never changes a spec itself.
 #include <QWidget>
 #include <string>
@@ -46,6 +47,12 @@ class TimeFunctionEditor : public QWidget {
   QuantitySpinBox* parameterBox(const std::string& key) const;
   /// The list's text field (polynomial, table), or nullptr for other types.
   QLineEdit* listEdit() const { return list_; }
+  /// Prescribed tables only: `after_end` (item data: the TimeFunctionSpec::AfterEnd as int;
+  /// the first item is "not given"), or nullptr for other types and for load functions.
+  QComboBox* afterEndBox() const { return after_end_; }
+  /// What the table does past its last row when that matters for [0, t_end] ("" otherwise):
+  /// the default's warning, or that a run past the table is refused.
+  QString afterEndNote() const;
   TimeHistoryPlot* preview() const { return plot_; }
   /// The core's message when the function is inconsistent, else "".
   QString previewMessage() const { return preview_error_; }
@@ -64,6 +71,8 @@ class TimeFunctionEditor : public QWidget {
   void onParameterChanged(size_t index, double value);
   void onListTextEdited(const QString& text);
   void onListEditingFinished();
+  void onAfterEndActivated(int index);
+  void updateAfterEndNote();
   void markList(const QString& message);  // red with the message as tool tip, or normal
 
   const io::FieldDescriptor* field_;
@@ -76,6 +85,8 @@ class TimeFunctionEditor : public QWidget {
   QComboBox* type_box_ = nullptr;
   QWidget* rows_ = nullptr;
   QLineEdit* list_ = nullptr;
+  QComboBox* after_end_ = nullptr;
+  QLabel* after_end_note_ = nullptr;
   TimeHistoryPlot* plot_ = nullptr;
   QLabel* message_ = nullptr;
   QString preview_error_;

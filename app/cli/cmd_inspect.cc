@@ -6,14 +6,15 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "app/cli/commands.h"
 #include "app/cli/linear_common.h"
+#include "app/cli/model_loading.h"
 #include "core/dynamics/mass_properties.h"
+#include "core/io/atomic_file.h"
 #include "core/io/model_file.h"
 #include "core/io/state_space_file.h"
 
@@ -138,12 +139,10 @@ std::string FormatText(const std::string& model_name, const std::vector<dynamics
 
 void RunInspect(const InspectArgs& args) {
   Diagnostics diags;
-  const ModelSpec spec = io::ReadModelFile(args.model, &diags);
   CompileOptions options;
   options.geometric_stiffening = !args.conventional;
-  std::shared_ptr<const Model> model;
-  if (!diags.has_errors()) model = Compile(spec, options, &diags);
-  if (diags.has_errors() || !model) throw CommandError("cannot read the model:\n" + diags.FormatAll());
+  const std::shared_ptr<const Model> model = ReadAndCompileModel(args.model, options, &diags);
+  if (!model) throw CommandError("cannot read the model:\n" + diags.FormatAll());
   std::vector<dynamics::BodyMassProperties> bodies;
   for (const Body& b : model->bodies()) bodies.push_back(dynamics::CalcBodyMassProperties(b));
   const dynamics::SystemMassProperties sys = dynamics::CalcSystemMassProperties(model, model->initial_state());
@@ -153,10 +152,8 @@ void RunInspect(const InspectArgs& args) {
     std::cout << text;
     return;
   }
-  std::ofstream f(args.out, std::ios::binary);
-  if (!f) throw CommandError("cannot write '" + args.out + "'");
-  f << text;
-  if (!f) throw CommandError("error writing '" + args.out + "'");
+  std::string error;  // temporary file + rename (core/io/atomic_file.h)
+  if (!io::WriteFileAtomically(args.out, text, &error)) throw CommandError(error);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/model_loading.h"
 #include "app/cli/option_values.h"
 #include "core/dynamics/system_pose.h"
 #include "core/integration/simulator.h"
@@ -40,12 +41,10 @@ void PrintFrame(const char* kind, const std::string& name, const dynamics::Frame
 
 int RunPose(const PoseArgs& args) {
   Diagnostics diags;
-  const ModelSpec spec = io::ReadModelFile(args.model, &diags);
   CompileOptions options;
   options.geometric_stiffening = !args.conventional;
-  std::shared_ptr<const Model> model;
-  if (!diags.has_errors()) model = Compile(spec, options, &diags);
-  if (diags.has_errors() || !model) {
+  const std::shared_ptr<const Model> model = ReadAndCompileModel(args.model, options, &diags);
+  if (!model) {
     std::cerr << diags.FormatAll();
     return 1;
   }
@@ -87,6 +86,15 @@ int RunPose(const PoseArgs& args) {
   for (int w = 0; w < model->num_wheels(); ++w)
     std::printf("wheel   %-16s angle = %.12g rad  speed = %.12g rad/s\n",
                 model->wheels()[w].name.c_str(), pose->wheel_angle[w], pose->wheel_speed[w]);
+  for (size_t e = 0; e < model->force_elements().size(); ++e) {
+    const ForceElement& element = model->force_elements()[e];
+    const dynamics::ForceElementPose& fe = pose->force_elements[e];
+    PrintFrame("force.a", element.name, fe.from);
+    PrintFrame("force.b", element.name, fe.to);
+    if (element.type == ForceElementSpec::Type::kSpring)
+      std::printf("force   %-16s length = %.12g m  tension = %.12g N%s\n", element.name.c_str(),
+                  fe.length, fe.tension, fe.slack ? "  (slack)" : "");
+  }
   std::printf("H_N = [% .12e % .12e % .12e] N m s\n", pose->H_N.x(), pose->H_N.y(), pose->H_N.z());
   if (pose->has_orbit) PrintFrame("lvlh", "L", pose->lvlh);
   if (args.fe_nodes) {
@@ -107,7 +115,8 @@ int RunPose(const PoseArgs& args) {
 
 void RegisterPoseCommand(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand(
-      "pose", "Body, hinge, sensor and wheel frames (and deformed FE nodes) at one time of a run, "
+      "pose", "Body, hinge, sensor, wheel and force-element frames (and deformed FE nodes) at one "
+              "time of a run, "
               "as the workbench's 3-D view places them");
   auto args = std::make_shared<PoseArgs>();
   cmd->add_option("MODEL", args->model, "model file (.yaml)")->required();

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "app/cli/commands.h"
+#include "app/cli/model_loading.h"
 #include "core/integration/simulator.h"
 #include "core/io/atomic_file.h"
 #include "core/io/model_file.h"
@@ -20,18 +21,6 @@
 
 namespace flexdyn::cli {
 namespace {
-
-// Reads and compiles a model, printing diagnostics to stderr. nullptr on error.
-std::shared_ptr<const Model> LoadModel(const std::string& path, const CompileOptions& options,
-                                       bool print_notes) {
-  Diagnostics diags;
-  const ModelSpec spec = io::ReadModelFile(path, &diags);
-  std::shared_ptr<const Model> model;
-  if (!diags.has_errors()) model = Compile(spec, options, &diags);
-  for (const Diagnostic& d : diags.items())
-    if (print_notes || d.severity != Severity::kNote) std::cerr << Diagnostics::Format(d) << "\n";
-  return diags.has_errors() ? nullptr : model;
-}
 
 // SIGINT, SIGTERM and SIGHUP during a run stop it through the simulator's cancel path, so that
 // the rows so far are written; the exit status is then 128 + the signal number (130, 143, 129).

@@ -1,5 +1,7 @@
 #include "app/linear_source/linear_source.h"
 
+#include <cstdio>
+
 #include "core/io/model_file.h"
 #include "core/io/state_file.h"
 #include "core/io/state_space_file.h"
@@ -16,7 +18,8 @@ using Error = LinearSourceError;
 
 // The MODEL form: reads and compiles the model file and, for --state, the state file (the core
 // takes both in memory). Returns false with the reasons in *diagnostics.
-bool MakeRequest(const LinearSourceOptions& c, lin::OperatingPointRequest* req, Diagnostics* diagnostics) {
+bool MakeRequest(const LinearSourceOptions& c, const WarningSink& warn, lin::OperatingPointRequest* req,
+                 Diagnostics* diagnostics) {
   const ModelSpec spec = io::ReadModelFile(c.model, diagnostics);
   if (diagnostics->has_errors()) return false;
   CompileOptions compile_options;
@@ -27,6 +30,16 @@ bool MakeRequest(const LinearSourceOptions& c, lin::OperatingPointRequest* req, 
   if (c.at_time_s >= 0.0) {
     req->kind = lin::OperatingPointRequest::Kind::kAtTime;
     req->at_time_s = c.at_time_s;
+    // The run to --at-time takes the model's settings but ends at T, whatever its t_end (as
+    // `simulate --t-end T` does): legal, but said, since a T past t_end may be a unit slip.
+    const double t_end = req->model->simulation().t_end;
+    if (c.at_time_s > t_end && warn) {
+      char text[160];
+      std::snprintf(text, sizeof(text),
+                    "--at-time %.9g s is past the model's t_end = %.9g s: the nonlinear run "
+                    "continues to it", c.at_time_s, t_end);
+      warn(text);
+    }
   } else if (!c.state_file.empty()) {
     req->kind = lin::OperatingPointRequest::Kind::kGivenState;
     return io::ReadStateFile(c.state_file, req->model->num_states(), SourceLoc{c.model}, "--state",
@@ -72,7 +85,7 @@ lin::StateSpace SelectModelTyped(const LinearSourceOptions& c, const WarningSink
   lin::LinearizationReport report;
   lin::PlantControllerLoop loop;
   lin::OperatingPointRequest request;
-  if (!MakeRequest(c, &request, &diagnostics) ||
+  if (!MakeRequest(c, warn, &request, &diagnostics) ||
       !lin::LinearizeModelPlantController(request, &options, &loop, &report, &diagnostics) ||
       diagnostics.has_errors()) {
     throw Error("cannot read the model:\n" + diagnostics.FormatAll());
@@ -127,7 +140,9 @@ lin::StateSpace SelectSiso(const LinearSourceOptions& c, const lin::StateSpace& 
 
 void AddModelSourceOptions(CLI::App* cmd, LinearSourceOptions* c) {
   cmd->add_option("MODEL", c->model, "FlexDyn model file (linearized at the operating point)");
-  cmd->add_option("--at-time", c->at_time_s, "MODEL: linearize at this time of a nonlinear run, s");
+  cmd->add_option("--at-time", c->at_time_s,
+                  "MODEL: linearize at this time of a nonlinear run, s, >= 0 (0 = the initial state; past "
+                  "the model's t_end the run continues, with a warning)");
   cmd->add_option("--state", c->state_file, "MODEL: linearize at the state in this file");
   cmd->add_flag("--equilibrium", c->equilibrium, "MODEL: linearize at a steady state found by the program");
   cmd->add_option("--ss", c->ss_prefix, "state-space text files PREFIX_A.txt .. PREFIX_D.txt");
@@ -175,7 +190,7 @@ linear::StateSpace LoadSystem(const LinearSourceOptions& c, const WarningSink& w
     const lin::LinearizationOptions options = MakeLinearizationOptions(c);
     lin::LinearizationReport report;
     lin::OperatingPointRequest request;
-    ok = MakeRequest(c, &request, &diagnostics) &&
+    ok = MakeRequest(c, warn, &request, &diagnostics) &&
          lin::LinearizeModel(request, &options, &sys, &report, &diagnostics);
     if (ok) WarnIfNotConverged(c, report, warn);
     if (ok && model != nullptr) *model = request.model;

@@ -1,7 +1,9 @@
-// flexdyn: the desktop workbench. `flexdyn [MODEL.yaml] [--run [--t-end S]] [--screenshot FILE]`.
+// flexdyn: the desktop workbench. `flexdyn [MODEL.yaml] [--run [--t-end S]] [--select PATH]
+// [--screenshot FILE]`.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDockWidget>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSurfaceFormat>
 #include <QTabWidget>
@@ -20,6 +22,7 @@
 #include "app/workbench/main_window.h"
 #include "app/workbench/run_docks.h"
 #include "app/workbench/run_panel.h"
+#include "widgets/property_form.h"
 #include "widgets/topology_scene.h"
 
 #ifndef FLEXDYN_SAMPLES_DIR
@@ -98,7 +101,9 @@ int main(int argc, char** argv) {
                               "screenshot and every plot's figures into DIR, then quit", "DIR");
   QCommandLineOption tf("tf", "--headless: transfer function TYPE:INPUT:OUTPUT (TYPE channel or "
                         "I..VII; default III:1:1 with controllers, else channel:1:1)", "SPEC");
-  parser.addOptions({screenshot, autosave, recover, size, run, t_end, show, raise, headless, tf});
+  QCommandLineOption select("select", "select this item and field in the property editor, as a "
+                            "diagnostics path (hinges[float].initial_attitude, bodies[hub])", "PATH");
+  parser.addOptions({screenshot, autosave, recover, size, run, t_end, show, raise, headless, tf, select});
   parser.process(app);
 
   const QStringList wh = parser.value(size).split('x');
@@ -106,6 +111,17 @@ int main(int argc, char** argv) {
   window.showStartPage(true);
   if (!parser.positionalArguments().isEmpty()) {
     if (window.files()->open(parser.positionalArguments().front())) window.showStartPage(false);
+  }
+  QString select_key;  // the selected field, scrolled into view for the screenshot
+  if (parser.isSet(select)) {
+    flexdyn::io::SpecItem item;
+    std::string key;
+    if (flexdyn::io::ResolveFieldPath(window.document()->spec(), parser.value(select).toStdString(), &item, &key)) {
+      window.select(item, key);
+      select_key = QString::fromStdString(key);
+    } else {
+      std::fprintf(stderr, "flexdyn: --select %s names no item of the model\n", qPrintable(parser.value(select)));
+    }
   }
   if (parser.value(show) == QLatin1String("3d")) window.centralTabs()->setCurrentIndex(1);
   for (const QString& name : parser.value(raise).split(',', Qt::SkipEmptyParts)) {
@@ -160,11 +176,18 @@ int main(int argc, char** argv) {
     // Wait for the first compile (diagnostics, status bar) and the run, then grab the window.
     auto* poll = new QTimer(&window);
     QObject::connect(poll, &QTimer::timeout, &window,
-                     [&window, &clock, file, poll, wait_for_run, run_started] {
+                     [&window, &clock, file, poll, wait_for_run, run_started, select_key] {
       if (window.document()->isCompiling()) return;
       if (wait_for_run && (!*run_started || window.runDocks()->runs()->numRunning() > 0)) return;
       poll->stop();
       window.topologyView()->fitGraph();
+      if (QWidget* editor = window.propertyForm()->editorFor(select_key.toStdString())) {
+        for (QWidget* p = editor->parentWidget(); p; p = p->parentWidget())
+          if (auto* area = qobject_cast<QScrollArea*>(p)) {
+            area->ensureWidgetVisible(editor, 10, 10);
+            break;
+          }
+      }
       const bool ok = window.grab().save(file);
       std::fprintf(stderr, "flexdyn: %s %s after %lld ms\n", ok ? "wrote" : "could not write",
                    qPrintable(file), static_cast<long long>(clock.elapsed()));

@@ -33,6 +33,27 @@ SpecEditCommand::SpecEditCommand(Document* document, const QString& text, ModelS
 void SpecEditCommand::undo() { document_->replaceSpec(before_); }
 void SpecEditCommand::redo() { document_->replaceSpec(after_); }
 
+CoupledFieldEditCommand::CoupledFieldEditCommand(Document* document, const io::SpecItem& item,
+                                                 const io::FieldDescriptor* field, ModelSpec before,
+                                                 ModelSpec after, int session)
+    : document_(document), item_(item), field_(field), before_(std::move(before)),
+      after_(std::move(after)), session_(session) {
+  setText(QString::fromStdString(io::ItemPath(after_, item) + "." + field->key + " = " +
+                                 io::FormatFieldValue(*field, field->get(after_, item.index))));
+}
+
+void CoupledFieldEditCommand::undo() { document_->replaceSpec(before_); }
+void CoupledFieldEditCommand::redo() { document_->replaceSpec(after_); }
+
+bool CoupledFieldEditCommand::mergeWith(const QUndoCommand* other) {
+  const auto* o = static_cast<const CoupledFieldEditCommand*>(other);
+  if (session_ <= 0 || o->session_ != session_ || o->item_ != item_ || o->field_ != field_)
+    return false;
+  after_ = o->after_;
+  setText(o->text());
+  return true;
+}
+
 MoveNodeCommand::MoveNodeCommand(Document* document, const std::string& node,
                                  const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                                  int session)
@@ -60,10 +81,22 @@ bool PushSpecEdit(Document* document, const QString& text,
   return true;
 }
 
+bool IsCoupledField(io::SpecSection section, const io::FieldDescriptor& field) {
+  return section == io::SpecSection::kHinge &&
+         (field.key == "initial_attitude" || field.key == "initial_rates");
+}
+
 void PushFieldEdit(Document* document, const io::SpecItem& item, const io::FieldDescriptor& field,
                    const io::FieldValue& value, int session) {
   const io::FieldValue old = field.get(document->spec(), item.index);
   if (old == value) return;
+  if (IsCoupledField(item.section, field)) {
+    ModelSpec after = document->spec();
+    field.set(&after, item.index, value);
+    document->undoStack()->push(
+        new CoupledFieldEditCommand(document, item, &field, document->spec(), std::move(after), session));
+    return;
+  }
   document->undoStack()->push(new FieldEditCommand(document, item, &field, old, value, session));
 }
 

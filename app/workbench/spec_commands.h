@@ -41,6 +41,27 @@ class SpecEditCommand : public QUndoCommand {
   ModelSpec before_, after_;
 };
 
+/// A field whose setter changes other fields too (a hinge's initial_attitude / initial_rates
+/// replace theta1..3 initial / rate): kept as before/after specs, so that undo restores those as
+/// well. Merges like FieldEditCommand (same item, field and session > 0).
+class CoupledFieldEditCommand : public QUndoCommand {
+ public:
+  CoupledFieldEditCommand(Document* document, const io::SpecItem& item,
+                          const io::FieldDescriptor* field, ModelSpec before, ModelSpec after,
+                          int session);
+  void undo() override;
+  void redo() override;
+  int id() const override { return 3; }
+  bool mergeWith(const QUndoCommand* other) override;
+
+ private:
+  Document* document_;
+  io::SpecItem item_;
+  const io::FieldDescriptor* field_;
+  ModelSpec before_, after_;
+  int session_;
+};
+
 class MoveNodeCommand : public QUndoCommand {
  public:
   MoveNodeCommand(Document* document, const std::string& node, const Eigen::Vector2d& from,
@@ -63,7 +84,11 @@ class MoveNodeCommand : public QUndoCommand {
 bool PushSpecEdit(Document* document, const QString& text,
                   const std::function<bool(ModelSpec*)>& edit);
 
-/// Pushes a FieldEditCommand setting `field` of `item` to `value` (no-op if equal).
+/// Whether `field` of `section` sets other fields too and is pushed as a CoupledFieldEditCommand.
+bool IsCoupledField(io::SpecSection section, const io::FieldDescriptor& field);
+
+/// Pushes a FieldEditCommand setting `field` of `item` to `value` (no-op if equal); a
+/// CoupledFieldEditCommand for the fields IsCoupledField names.
 void PushFieldEdit(Document* document, const io::SpecItem& item, const io::FieldDescriptor& field,
                    const io::FieldValue& value, int session);
 

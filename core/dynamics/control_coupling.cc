@@ -1,5 +1,7 @@
 #include "core/dynamics/control_coupling.h"
 
+#include <cmath>
+
 #include "core/control/control_system.h"
 #include "core/dynamics/momentum_wheels.h"
 #include "core/dynamics/monitors.h"
@@ -20,6 +22,19 @@ Monitors CalcStateMonitors(const Model& model, double t, const Eigen::VectorXd& 
   return CalcMonitors(model, *ws);
 }
 
+// Rotation vector phi = angle * axis (rad, |phi| <= pi) of the unit quaternion (w, x, y, z) at
+// y(o..o+3) (normalized here; q and -q give the same phi). Smooth through phi = 0.
+Eigen::Vector3d QuaternionRotationVector(const Eigen::VectorXd& y, int o) {
+  Eigen::Vector4d q = y.segment<4>(o);
+  q.normalize();
+  if (q(0) < 0.0) q = -q;
+  const Eigen::Vector3d v = q.tail<3>();
+  const double s = v.norm();  // sin(angle / 2)
+  // angle / s = 2 atan2(s, w) / s, -> 2 / w (relative error s^2 / 3 < 1e-16 below 1e-8)
+  const double factor = s > 1e-8 ? 2.0 * std::atan2(s, q(0)) / s : 2.0 / q(0);
+  return factor * v;
+}
+
 // The state signals `which` (Model::state_signals() entries) into s.
 void CalcStateSignals(const Model& model, double t, const Eigen::VectorXd& y,
                       const std::vector<StateSignal>& which, Workspace* ws, Eigen::VectorXd* s) {
@@ -30,9 +45,14 @@ void CalcStateSignals(const Model& model, double t, const Eigen::VectorXd& y,
   for (const StateSignal& ss : which) {
     double v = 0.0;
     switch (ss.kind) {
-      case StateSignal::Kind::kPosition: v = y(ss.index); break;
+      case StateSignal::Kind::kPosition:  // with closed loops, the pose the evaluation uses
+        v = ws->loops_closed ? ws->q_closed(ss.index) : y(ss.index);
+        break;
       case StateSignal::Kind::kSpeed: v = ws->u(ss.index); break;
       case StateSignal::Kind::kEulerAngle: v = ws->hinges[ss.hinge].coords.theta(ss.index); break;
+      case StateSignal::Kind::kRotationVector:
+        v = QuaternionRotationVector(y, model.hinge(ss.hinge).q_offset)(ss.index);
+        break;
       case StateSignal::Kind::kMonitor: {
         const double all[8] = {mon.H_N(0), mon.H_N(1), mon.H_N(2), mon.L_N(0), mon.L_N(1),
                                mon.L_N(2), mon.energy, mon.closure_error};

@@ -17,8 +17,8 @@ namespace flexdyn::dynamics {
 /// and velocities of *ws (after CalcAllSpeeds). Only the signals the controllers read are
 /// computed (the others are 0), or all of them with `all_signals` (linear analysis outputs).
 /// All are functions of (t, y) alone: sensor outputs, wheel and commanded-coordinate states,
-/// positions and speeds, Euler angles of quaternion hinges, the monitors (which form the
-/// flexible bodies' mass matrices and the wheel kinematics here when read).
+/// positions and speeds, Euler angles and rotation vectors of quaternion hinges, the monitors
+/// (which form the flexible bodies' mass matrices and the wheel kinematics here when read).
 void CalcControlSignals(const Model& model, double t, const Eigen::VectorXd& y, Workspace* ws,
                         bool all_signals = false);
 

@@ -85,16 +85,10 @@ double TensionOnlyPotential(const ForceElement& e, double l) {
 }
 
 void AddSpringForces(const ForceElement& e, Workspace* ws) {
-  const PointMotion a = CalcPointMotion(e.from, *ws);
-  const PointMotion b = CalcPointMotion(e.to, *ws);
-  const Eigen::Vector3d d_N = b.p_N - a.p_N;
-  const double l = d_N.norm();
-  if (!(l > 1e-12)) return;  // coincident points: no direction (docs/model-format.md)
-  const Eigen::Vector3d u_N = d_N / l;
-  const double l_dot = u_N.dot(b.v_N - a.v_N);
-  double T = CalcSpringElasticTension(e, l) + e.law.damping * l_dot;
-  if (e.tension_only) T = std::max(T, 0.0);
-  if (T == 0.0) return;
+  const ForceElementState s = CalcForceElementState(e, *ws);
+  const double T = s.tension;
+  if (!(s.length > 1e-12) || T == 0.0) return;
+  const Eigen::Vector3d u_N = (s.p_NB_N - s.p_NA_N) / s.length;
   AddPointLoad(e.to, -T * u_N, Eigen::Vector3d::Zero(), ws);
   AddPointLoad(e.from, T * u_N, Eigen::Vector3d::Zero(), ws);
 }
@@ -161,6 +155,24 @@ void AddQuaternionHingeSprings(const Model& model, Workspace* ws) {
 }
 
 }  // namespace
+
+ForceElementState CalcForceElementState(const ForceElement& e, const Workspace& ws) {
+  const PointMotion a = CalcPointMotion(e.from, ws);
+  const PointMotion b = CalcPointMotion(e.to, ws);
+  ForceElementState s;
+  s.R_NA = a.R_NP;
+  s.R_NB = b.R_NP;
+  s.p_NA_N = a.p_N;
+  s.p_NB_N = b.p_N;
+  const Eigen::Vector3d d_N = b.p_N - a.p_N;
+  s.length = d_N.norm();
+  if (!(s.length > 1e-12)) return s;  // coincident points: no direction (docs/model-format.md)
+  s.length_rate = (d_N / s.length).dot(b.v_N - a.v_N);
+  if (e.type != ForceElementSpec::Type::kSpring) return s;
+  s.tension = CalcSpringElasticTension(e, s.length) + e.law.damping * s.length_rate;
+  if (e.tension_only) s.tension = std::max(s.tension, 0.0);
+  return s;
+}
 
 double CalcSpringElasticTension(const ForceElement& element, double l) {
   return -element.law.Force(l, 0.0) + element.preload;

@@ -31,6 +31,21 @@
 
 namespace flexdyn::dynamics {
 
+/// One force element at the positions and velocities of a Workspace, as AddForceElementForces
+/// applies its loads: the triads A (`from`) and B (`to`) of its points in N (deformed), and the
+/// length l = |p_B - p_A|, its rate and, for a spring, the tension T (after tension_only).
+struct ForceElementState {
+  Eigen::Matrix3d R_NA = Eigen::Matrix3d::Identity(), R_NB = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p_NA_N = Eigen::Vector3d::Zero(), p_NB_N = Eigen::Vector3d::Zero();  ///< m
+  double length = 0.0;       ///< m
+  double length_rate = 0.0;  ///< m/s (0 for coincident points)
+  double tension = 0.0;      ///< N, positive in tension; 0 for bushings and coincident points
+};
+
+/// State of `element` at the positions and velocities of ws (after the position and velocity
+/// passes of CalcStateDerivative).
+ForceElementState CalcForceElementState(const ForceElement& element, const Workspace& ws);
+
 /// Elastic tension T_el (N) of a point-to-point spring at length l (m).
 double CalcSpringElasticTension(const ForceElement& element, double l);
 

@@ -1,5 +1,6 @@
 #include "core/dynamics/multibody_kinematics.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <array>
 #include <cmath>
@@ -267,6 +268,101 @@ Eigen::VectorXd CalcLoopVelocityResidual(const Model& model, bool homogeneous, W
   return residual;
 }
 
+namespace {
+
+// d(closure)/dt per unit dependent speed at the current pose: the homogeneous loop-velocity
+// residual is linear in u, C_dep column by column. Overwrites the velocities in *ws.
+Eigen::MatrixXd CalcDependentConstraintMatrix(const Model& model, double t, int rows,
+                                              Workspace* ws) {
+  const std::vector<int>& dep = model.dependent_speeds();
+  Eigen::MatrixXd C(rows, dep.size());
+  Eigen::VectorXd unit = Eigen::VectorXd::Zero(model.num_speeds());
+  for (size_t j = 0; j < dep.size(); ++j) {
+    unit.setZero();
+    unit(dep[j]) = 1.0;
+    UpdateVelocities(model, t, unit, true, ws);
+    C.col(j) = CalcLoopVelocityResidual(model, true, ws);
+  }
+  return C;
+}
+
+// Closure of the constrained coordinates of all loop hinges, in CalcLoopVelocityResidual's order.
+Eigen::VectorXd LoopClosure(const Model& model, const Workspace& ws) {
+  int rows = 0;
+  for (int k : model.loop_hinges()) rows += static_cast<int>(model.hinge(k).constrained_coords.size());
+  Eigen::VectorXd c(rows);
+  int row = 0;
+  for (int k : model.loop_hinges())
+    for (int i : model.hinge(k).constrained_coords) c(row++) = ws.hinges[k].closure(i);
+  return c;
+}
+
+// Adds a change du of the dependent speeds' directions to positions q: q_dot = u for hinge
+// coordinates and modal coordinates; a quaternion turns by q (x) (1, du/2) (q_dot = q (x) w / 2).
+void AddDependentStep(const Model& model, const Eigen::VectorXd& du, Eigen::VectorXd* q) {
+  const std::vector<int>& dep = model.dependent_speeds();
+  for (int k : model.tree_order()) {
+    const Hinge& h = model.hinge(k);
+    Eigen::Vector3d turn = Eigen::Vector3d::Zero();
+    for (size_t j = 0; j < dep.size(); ++j) {
+      const int slot = dep[j] - h.u_offset;
+      if (slot < 0 || slot >= h.num_u) continue;
+      if (h.quaternion && slot < 3) turn(slot) = du(static_cast<Eigen::Index>(j));
+      else (*q)(h.q_offset + slot + (h.quaternion ? 1 : 0)) += du(static_cast<Eigen::Index>(j));
+    }
+    if (!h.quaternion || turn.isZero()) continue;
+    const Eigen::Quaterniond q_PQ((*q)(h.q_offset), (*q)(h.q_offset + 1), (*q)(h.q_offset + 2),
+                                  (*q)(h.q_offset + 3));
+    const Eigen::Quaterniond q_new =
+        (q_PQ * Eigen::Quaterniond(1.0, 0.5 * turn(0), 0.5 * turn(1), 0.5 * turn(2))).normalized();
+    q->segment<4>(h.q_offset) << q_new.w(), q_new.x(), q_new.y(), q_new.z();
+  }
+  for (const Body& b : model.bodies())
+    for (size_t j = 0; j < dep.size(); ++j) {
+      const int mode = dep[j] - b.xidot_offset;
+      if (mode >= 0 && mode < b.num_modes) (*q)(b.xi_offset + mode) += du(static_cast<Eigen::Index>(j));
+    }
+}
+
+}  // namespace
+
+double CloseLoopPositions(const Model& model, double t, const Eigen::VectorXd& q, Workspace* ws) {
+  ws->loops_closed = false;
+  Eigen::VectorXd c = LoopClosure(model, *ws);
+  const double c_state = c.size() > 0 ? c.lpNorm<Eigen::Infinity>() : 0.0;
+  if (model.dependent_speeds().empty() || c.size() == 0) return c_state;
+  ws->q_closed = q.head(model.num_positions());
+  // Newton converges quadratically from the state, which follows the closed positions
+  // (CalcStateDerivative): one step in a normal evaluation. Stop at round-off (no progress).
+  constexpr int kMaxIterations = 8;
+  constexpr double kRoundOff = 1e-14;
+  double c_norm = c_state;
+  for (int iter = 0; iter < kMaxIterations && c_norm > kRoundOff; ++iter) {
+    const Eigen::MatrixXd C = CalcDependentConstraintMatrix(model, t, static_cast<int>(c.size()), ws);
+    Eigen::VectorXd q_next = ws->q_closed;
+    AddDependentStep(model, C.completeOrthogonalDecomposition().solve(-c), &q_next);
+    UpdatePositions(model, t, q_next, ws);
+    const Eigen::VectorXd c_next = LoopClosure(model, *ws);
+    const double next_norm = c_next.lpNorm<Eigen::Infinity>();
+    if (!(next_norm < c_norm)) {  // no progress: back to the best iterate
+      UpdatePositions(model, t, ws->q_closed, ws);
+      break;
+    }
+    ws->q_closed = q_next;
+    c = c_next;
+    c_norm = next_norm;
+  }
+  // A pose the loops cannot reach from here (a singular linkage, a far state): keep the
+  // state's own pose and its closure stabilization (SolveDependentSpeeds).
+  constexpr double kClosable = 1e-6;
+  if (!(c_norm <= kClosable)) {
+    UpdatePositions(model, t, q, ws);
+    return c_state;
+  }
+  ws->loops_closed = true;
+  return c_norm;
+}
+
 double SolveDependentSpeeds(const Model& model, double t, Eigen::VectorXd* u, Workspace* ws) {
   if (!model.has_loops()) return 0.0;
   const std::vector<int>& dep = model.dependent_speeds();
@@ -274,15 +370,8 @@ double SolveDependentSpeeds(const Model& model, double t, Eigen::VectorXd* u, Wo
   UpdateVelocities(model, t, *u, false, ws);
   const Eigen::VectorXd r0 = CalcLoopVelocityResidual(model, false, ws);
   if (dep.empty()) return r0.norm();
-  // The residual is affine in u: r = r0 + C_dep u_dep. Form C_dep column by column.
-  Eigen::MatrixXd C(r0.size(), dep.size());
-  Eigen::VectorXd unit = Eigen::VectorXd::Zero(u->size());
-  for (size_t j = 0; j < dep.size(); ++j) {
-    unit.setZero();
-    unit(dep[j]) = 1.0;
-    UpdateVelocities(model, t, unit, true, ws);
-    C.col(j) = CalcLoopVelocityResidual(model, true, ws);
-  }
+  // The residual is affine in u: r = r0 + C_dep u_dep.
+  const Eigen::MatrixXd C = CalcDependentConstraintMatrix(model, t, static_cast<int>(r0.size()), ws);
   // Minimum-norm least squares: redundant rigid loops have rank-deficient C.
   const Eigen::VectorXd u_dep = C.completeOrthogonalDecomposition().solve(-r0);
   for (size_t j = 0; j < dep.size(); ++j) (*u)(dep[j]) = u_dep(j);

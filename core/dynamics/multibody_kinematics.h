@@ -29,6 +29,14 @@ Eigen::VectorXd CalcLoopVelocityResidual(const Model& model, bool homogeneous, W
 /// norm, with closure-error stabilization). Requires UpdatePositions. Returns the residual norm.
 double SolveDependentSpeeds(const Model& model, double t, Eigen::VectorXd* u, Workspace* ws);
 
+/// Closes the loops at position level (coordinate partitioning; beyond CR-144020, which only
+/// stabilizes, II-5): Newton steps on the positions of the dependent speeds with the others
+/// held, minimum-norm where loop constraints are redundant, from the pose of the last
+/// UpdatePositions(q). On success *ws holds the closed pose and ws->q_closed its positions
+/// (ws->loops_closed); otherwise *ws is returned to the pose of q. Returns the closure error
+/// left (max norm of the loop-hinge closure, m and rad).
+double CloseLoopPositions(const Model& model, double t, const Eigen::VectorXd& q, Workspace* ws);
+
 /// Position-level closure stabilization rate kappa (1/s) used by SolveDependentSpeeds.
 inline constexpr double kClosureStabilizationRate = 10.0;
 

@@ -282,6 +282,7 @@ void CalcAllSpeeds(const Model& model, double t, const Eigen::VectorXd& y, Works
   // y itself rather than y.head(nq), which would be copied: only its positions are read.
   if (!model.commanded_coordinates().empty()) SetCommandedTargets(model, y, ws);
   UpdatePositions(model, t, y, ws);
+  if (model.has_loops()) CloseLoopPositions(model, t, y, ws);  // the evaluation's pose
   u->setZero(model.num_speeds());
   const std::vector<int>& ind = model.independent_speeds();
   for (size_t i = 0; i < ind.size(); ++i) (*u)(ind[i]) = y(nq + static_cast<int>(i));
@@ -325,6 +326,12 @@ EvalStatus CalcStateDerivative(const Model& model, double t, const Eigen::Vector
           &status))
     return status;
   AssembleStateDerivative(model, ws, ydot);
+  // The state's dependent positions follow the closed ones, which the dynamics used: the
+  // independent states integrate the ODE on the loop manifold, so energy is conserved to the
+  // integration tolerance, not to the closure drift (docs/theory.md 5.7).
+  if (ws->loops_closed)
+    ydot->head(model.num_positions()) +=
+        kClosureStabilizationRate * (ws->q_closed - y.head(model.num_positions()));
   CheckFinite(model, t, *ydot, "derivative of state ", &status);
   return status;
 }

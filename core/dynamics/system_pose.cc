@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/dynamics/force_elements.h"
 #include "core/dynamics/monitors.h"
 #include "core/dynamics/reference_orbit.h"
 #include "core/dynamics/state_derivative.h"
@@ -43,6 +44,7 @@ PoseEvaluator::PoseEvaluator(std::shared_ptr<const Model> model)
   pose_.wheels.resize(m.num_wheels());
   pose_.wheel_angle.assign(m.num_wheels(), 0.0);
   pose_.wheel_speed.assign(m.num_wheels(), 0.0);
+  pose_.force_elements.resize(m.force_elements().size());
   pose_.has_orbit = m.environment().central_body;
 }
 
@@ -111,6 +113,21 @@ const SystemPose& PoseEvaluator::Evaluate(double t, const Eigen::VectorXd& y) {
     const FramePose& s = pose_.sensors[wheel.sensor];
     pose_.wheels[w].R_NF = s.R_NF * Eigen::AngleAxisd(angle, wheel.axis_S).toRotationMatrix();
     pose_.wheels[w].p_NF_N = s.p_NF_N;
+  }
+
+  // The points, length and tension the force elements' loads were computed from.
+  for (size_t i = 0; i < model.force_elements().size(); ++i) {
+    const ForceElement& element = model.force_elements()[i];
+    const ForceElementState state = CalcForceElementState(element, ws);
+    ForceElementPose& fe = pose_.force_elements[i];
+    fe.from.R_NF = state.R_NA;
+    fe.from.p_NF_N = state.p_NA_N;
+    fe.to.R_NF = state.R_NB;
+    fe.to.p_NF_N = state.p_NB_N;
+    fe.length = state.length;
+    fe.tension = state.tension;
+    fe.slack = element.type == ForceElementSpec::Type::kSpring && element.tension_only &&
+               !(state.tension > 0.0);
   }
 
   if (pose_.has_orbit) {

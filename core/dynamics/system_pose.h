@@ -3,8 +3,10 @@
 // frames from the hinge coordinates (CR-144020 eqs. II-3, II-5, the same position pass as the
 // dynamics), FE nodes deformed by the modal coordinates (u_node = Phi_node xi, the deformation
 // model of II-75/II-76 applied to every node), hinge point frames, sensor triads, momentum
-// wheels turned by their spin angle, the system angular momentum and the LVLH triad of the
-// reference orbit. The viewer maps these to actors; it computes none of them.
+// wheels turned by their spin angle, the force elements' points with spring lengths and
+// tensions (the same evaluation as their loads, force_elements.h), the system angular momentum
+// and the LVLH triad of the reference orbit. The viewer maps these to actors; it computes none
+// of them.
 
 #include <Eigen/Core>
 #include <memory>
@@ -20,6 +22,15 @@ class Workspace;
 struct FramePose {
   Eigen::Matrix3d R_NF = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p_NF_N = Eigen::Vector3d::Zero();  ///< m
+};
+
+/// A force element at one instant (force_elements.h CalcForceElementState): the triads of its
+/// points A (`from`) and B (`to`), deformed, in N.
+struct ForceElementPose {
+  FramePose from, to;
+  double length = 0.0;   ///< m, |p_B - p_A|
+  double tension = 0.0;  ///< N, springs: positive in tension (with damping); 0 for bushings
+  bool slack = false;    ///< a tension_only spring carrying no tension
 };
 
 struct SystemPose {
@@ -38,6 +49,7 @@ struct SystemPose {
   std::vector<FramePose> wheels;
   std::vector<double> wheel_angle;  ///< rad, spin angle relative to S
   std::vector<double> wheel_speed;  ///< rad/s, spin rate relative to S
+  std::vector<ForceElementPose> force_elements;  ///< in Model::force_elements() order
   Eigen::Vector3d H_N = Eigen::Vector3d::Zero();  ///< system angular momentum about No, N m s (D-9)
   bool has_orbit = false;  ///< central body given: `lvlh` is the LVLH triad at No
   FramePose lvlh;
@@ -55,8 +67,9 @@ class PoseEvaluator {
   const Model& model() const { return *model_; }
 
   /// Pose at time t (s) and state y (Model::num_states() entries, the order of
-  /// Model::state_names()). Runs one state-derivative evaluation (for H and the wheels); if that
-  /// fails (a state the dynamics reject) the positions are still given and H_N is NaN. Throws
+  /// Model::state_names()). Runs one state-derivative evaluation (for H, the wheels and the
+  /// force elements); if that fails (a state the dynamics reject) the positions are still given
+  /// and H_N is NaN (spring tensions then use the speeds of the state). Throws
   /// std::invalid_argument on a wrong size.
   const SystemPose& Evaluate(double t, const Eigen::VectorXd& y);
 

@@ -87,6 +87,10 @@ class Workspace {
   std::vector<BodyWork> bodies;
   std::vector<HingeWork> hinges;
   Eigen::VectorXd u;       ///< all speeds (independent and dependent)
+  /// Closed loops: the positions the evaluation used, the state's with the loops closed
+  /// (CloseLoopPositions); valid when `loops_closed`.
+  Eigen::VectorXd q_closed;
+  bool loops_closed = false;
   Eigen::VectorXd lambda;  ///< Lagrange multipliers, II-6 (num_constraints)
   /// Per body: the hinges with constrained coordinates that act on it (constraint forces).
   std::vector<std::vector<ConstraintIncidence>> body_constraints;

@@ -20,6 +20,7 @@
 #include "core/dynamics/sensor_outputs.h"
 #include "core/dynamics/state_derivative.h"
 #include "core/dynamics/workspace.h"
+#include "core/integration/stiffness_estimate.h"
 
 namespace flexdyn::integration {
 namespace {
@@ -161,6 +162,7 @@ Eigen::VectorXd OutputRow(const Model& model, double t, const Eigen::VectorXd& y
   int c = 0;
   row(c++) = t;
   row.segment(c, y.size()) = y;
+  if (ws.loops_closed) row.segment(c, model.num_positions()) = ws.q_closed;  // the pose used
   c += static_cast<int>(y.size());
   for (int k : model.tree_order()) {
     if (!model.hinge(k).quaternion) continue;
@@ -313,6 +315,37 @@ class ProgressGuard {
   double t_slow_ = 0.0;
   long steps_slow_ = 0;
 };
+
+// Adams-Moulton with fixed-point iteration converges and is stable only for h |lambda| below ~2
+// (the iteration's contraction h beta_0 |lambda| < 1, beta_0 <= 1/2 from order 2): taken as 10,
+// so that the predicted step count is a generous lower bound.
+constexpr double kAdamsStepTimesRadius = 10.0;
+
+// Why a run under Adams from (t0, y) cannot reach its first output time t_out within
+// options.max_num_steps steps, predicted from the fastest eigenvalue of the state Jacobian there
+// (stiffness_estimate.h; ~24 evaluations of f); "" when it can, or the estimate is unusable. The
+// progress guard would stop such a run after ~2e4 steps with the same advice; this says so at
+// once, and names the motion.
+std::string AdamsStiffnessProblem(const Model& model, const SimulationOptions& options, double t0,
+                                  double t_out, const Eigen::VectorXd& y,
+                                  const Eigen::VectorXd& ydot, const Eigen::VectorXd& control_discrete) {
+  const SpectralRadiusEstimate estimate = EstimateSpectralRadius(model, t0, y, ydot, control_discrete);
+  if (!estimate.valid || !(estimate.radius_per_s > 0.0)) return "";
+  const double h_limit = kAdamsStepTimesRadius / estimate.radius_per_s;
+  const double steps = (t_out - t0) / h_limit;
+  if (!(steps > static_cast<double>(options.max_num_steps))) return "";
+  std::string motion;
+  for (int i : estimate.dominant_states)
+    motion += (motion.empty() ? "'" : ", '") + model.state_names()[static_cast<size_t>(i)] + "'";
+  return "the model is too stiff for the Adams method: at t = " + TimeText(t0) +
+         " s the state Jacobian has an eigenvalue of magnitude about " + Approx(estimate.radius_per_s) +
+         " 1/s (a motion mostly of " + motion + "), which keeps Adams' steps below about " +
+         Approx(h_limit) + " s: reaching the next output time " + TimeText(t_out) +
+         " s would take more than " +
+         Approx(steps) + " steps (limit " + Approx(static_cast<double>(options.max_num_steps)) +
+         " per output interval); try the BDF method (--method bdf, or 'method: bdf' under "
+         "simulation:); if the fast motion is excited, soften or damp it";
+}
 
 }  // namespace
 
@@ -566,6 +599,18 @@ RunResult Simulate(const std::shared_ptr<const Model>& model_ptr, const Simulati
       }
     }
     return result;
+  }
+  // A model clearly too stiff for Adams is refused before the first step, not after the
+  // progress guard has watched it crawl (docs/theory.md "Stiffness check at the start").
+  if (options.method == IntegrationMethod::kAdams) {
+    const std::string stiff = AdamsStiffnessProblem(model, options, t0, output_time(first_output), y,
+                                                    ctx.ydot, ws.control_discrete);
+    if (!stiff.empty()) {
+      result.status = RunStatus::kFailed;
+      result.t_reached = t0;
+      result.message = stiff;
+      return result;
+    }
   }
 
   SUNContext sunctx = nullptr;

@@ -714,10 +714,9 @@ void ModelReader::ReadFlexible(const Item& item, BodySpec* body) {
   if (!f.ok()) return;
   int modes_given = 0;
   mode_source_count_ = 0;
-  const Item* modes_list = nullptr;
   if (const Item* modes = f.Find("modes"); modes != nullptr && modes->node.IsSequence()) {
-    // modes: [k1, k2, ...], 1-based mode-shape columns, increasing
-    modes_list = modes;
+    // modes: [k1, k2, ...], 1-based mode numbers (mode-shape columns, or columns of the modal
+    // integrals), increasing
     for (size_t i = 0; i < modes->node.size(); ++i) {
       const Item element = r_.Child(modes->node[i], modes->field + "[" + std::to_string(i) + "]");
       int k = 0;
@@ -751,11 +750,6 @@ void ModelReader::ReadFlexible(const Item& item, BodySpec* body) {
   if (integrals == nullptr && fe == nullptr) {
     r_.Error(item, "flexible body has neither modal_integrals nor finite_element",
              "describe the flexibility by 'modal_integrals:' or 'finite_element:'");
-    return;
-  }
-  if (integrals != nullptr && modes_list != nullptr) {
-    r_.Error(*modes_list, "a list of modes chooses mode-shape columns of a finite_element body",
-             "with modal_integrals give the integrals of the chosen modes and 'modes: N'");
     return;
   }
   if (integrals != nullptr) {
@@ -800,9 +794,26 @@ void ModelReader::ReadModalIntegrals(const Item& item, int modes_given, Flexible
   Eigen::MatrixXd a_matrix;
   std::string origin;
   if (!r_.Matrix(*a, kDimensionless, &a_matrix, &origin)) return;
-  const Eigen::Index n = modes_given > 0 ? modes_given : a_matrix.cols();
+  // `modes: [k1, k2, ...]` chooses modes as for a finite_element body: the integrals are given
+  // either for the chosen modes only (as a model is written back) or for all the modes the
+  // integrals were computed for (a has more columns): then the chosen columns of a and d0, rows
+  // and columns of e, blocks b_j and c_jk are taken below, and the flexible section's per-mode
+  // entries may be given for all of them too (mode_source_count_, ModalVector/ModalMatrix).
+  const std::vector<int>& chosen = flex->mode_numbers;
+  const Eigen::Index num_chosen = static_cast<Eigen::Index>(chosen.size());
+  const bool pick = !chosen.empty() && a_matrix.rows() == 3 && a_matrix.cols() != num_chosen;
+  if (pick && chosen.back() > a_matrix.cols()) {
+    r_.Error(*a, "modes lists mode " + std::to_string(chosen.back()) + " but a has only " +
+                     std::to_string(a_matrix.cols()) + " columns" + origin,
+             "list modes 1.." + std::to_string(a_matrix.cols()) +
+                 ", or give the integrals of the listed modes only");
+    return;
+  }
+  // n: the modes in the given matrices (all of them when picking)
+  const Eigen::Index n = pick ? a_matrix.cols() : modes_given > 0 ? modes_given : a_matrix.cols();
   if (!r_.CheckShape(*a, a_matrix, 3, n, origin,
-                     modes_given > 0 ? "3 x modes" : "3 x N, N = number of modes")) {
+                     !chosen.empty() ? "3 x N for the listed modes, or 3 x every mode"
+                     : modes_given > 0 ? "3 x modes" : "3 x N, N = number of modes")) {
     return;
   }
   if (n < 1) {
@@ -814,7 +825,8 @@ void ModelReader::ReadModalIntegrals(const Item& item, int modes_given, Flexible
                      std::to_string(kMaxModalIntegralModes) + " are supported");
     return;
   }
-  flex->num_modes = static_cast<int>(n);
+  flex->num_modes = static_cast<int>(pick ? num_chosen : n);
+  if (!chosen.empty()) mode_source_count_ = n;
   mi.a = a_matrix;
   const std::string why_nn = "N x N for N = " + std::to_string(n) + " modes";
   const std::string why_3n = "3 x N for N = " + std::to_string(n) + " modes";
@@ -838,6 +850,37 @@ void ModelReader::ReadModalIntegrals(const Item& item, int modes_given, Flexible
                    "N*N = " + std::to_string(n * n) + " blocks c_jk, index j*N+k", &mi.c);
   } else {
     mi.c.assign(static_cast<size_t>(n * n), Eigen::Matrix3d::Zero());
+  }
+  if (!pick) return;
+  // The chosen modes' integrals: mode j of the body is mode chosen[j] of the given matrices.
+  const auto col = [&](Eigen::Index j) { return static_cast<Eigen::Index>(chosen[static_cast<size_t>(j)] - 1); };
+  const Eigen::Index m = num_chosen;
+  if (mi.a.cols() == n) {
+    Eigen::MatrixXd picked(3, m);
+    for (Eigen::Index j = 0; j < m; ++j) picked.col(j) = mi.a.col(col(j));
+    mi.a = picked;
+  }
+  if (mi.d0.rows() == 3 && mi.d0.cols() == n) {
+    Eigen::MatrixXd picked(3, m);
+    for (Eigen::Index j = 0; j < m; ++j) picked.col(j) = mi.d0.col(col(j));
+    mi.d0 = picked;
+  }
+  if (mi.e.rows() == n && mi.e.cols() == n) {
+    Eigen::MatrixXd picked(m, m);
+    for (Eigen::Index i = 0; i < m; ++i)
+      for (Eigen::Index j = 0; j < m; ++j) picked(i, j) = mi.e(col(i), col(j));
+    mi.e = picked;
+  }
+  if (mi.b.size() == static_cast<size_t>(n)) {
+    std::vector<Eigen::Matrix3d> picked;
+    for (Eigen::Index j = 0; j < m; ++j) picked.push_back(mi.b[static_cast<size_t>(col(j))]);
+    mi.b = picked;
+  }
+  if (mi.c.size() == static_cast<size_t>(n * n)) {
+    std::vector<Eigen::Matrix3d> picked;  // c_jk at index j*N+k
+    for (Eigen::Index j = 0; j < m; ++j)
+      for (Eigen::Index k = 0; k < m; ++k) picked.push_back(mi.c[static_cast<size_t>(col(j) * n + col(k))]);
+    mi.c = picked;
   }
 }
 
@@ -1155,10 +1198,8 @@ void ModelReader::ReadGeometricStiffness(const Item& item, FlexibleSpec* flex) {
   const Eigen::Index n = flex->num_modes;
   g.cases.assign(kGeometricLoadCases.size(), Eigen::MatrixXd::Zero(n, n));
   for (size_t c = 0; c < kGeometricLoadCases.size(); ++c) {
-    if (const Item* m = f.Find(kGeometricLoadCases[c])) {
-      r_.MatrixOfShape(*m, kDimensionless, n, n,
-                       "N x N for N = " + std::to_string(n) + " modes", &g.cases[c]);
-    }
+    // N x N, or every mode's with a modes list (the listed rows/columns taken)
+    if (const Item* m = f.Find(kGeometricLoadCases[c])) ModalMatrix(*m, kDimensionless, *flex, &g.cases[c]);
   }
 }
 

@@ -5,8 +5,13 @@
 #include <functional>
 #include <type_traits>
 
+#include <Eigen/Geometry>
+#include <cstdio>
+
 #include "core/io/spec_field_builders.h"
+#include "core/io/spec_field_parse.h"
 #include "core/io/spec_field_tables.h"
+#include "core/io/yaml_section.h"
 #include "core/kinematics/rotation.h"
 
 namespace flexdyn::io {
@@ -229,6 +234,144 @@ std::vector<FieldDescriptor> HingePointFields(const std::string& side) {
   return fields;
 }
 
+// A hinge whose attitude is a quaternion (model.cc: three free rotations).
+bool HasThreeFreeRotations(const HingeSpec& h) {
+  for (int k = 0; k < 3; ++k)
+    if (h.coordinates[k].mode != CoordinateMode::kFree) return false;
+  return true;
+}
+
+Eigen::Vector3d ThetaInitial(const HingeSpec& h) {
+  return {h.coordinates[0].initial, h.coordinates[1].initial, h.coordinates[2].initial};
+}
+
+// R_PQ at t = 0 as the compiler takes it: initial_attitude if given, else theta1..3 initial.
+Eigen::Matrix3d InitialR_PQ(const HingeSpec& h) {
+  if (h.initial_quaternion) {
+    const Eigen::Vector4d& q = *h.initial_quaternion;  // (w, x, y, z)
+    return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  }
+  return kinematics::CalcRotationMatrix<double>(h.sequence, ThetaInitial(h));
+}
+
+// The quaternion text "[w, x, y, z]" as the reader checks it (model_file.cc
+// ReadInitialAttitude: four numbers, a unit quaternion to 1e-6), normalized; "" = not given.
+bool ParseQuaternionText(const std::string& text, Eigen::Vector4d* q, std::string* error,
+                         std::string* hint) {
+  Eigen::VectorXd v;
+  if (!ParseVectorText(text, kDimensionless, 4, &v, error, hint)) return false;
+  if (std::abs(v.norm() - 1.0) > 1e-6) {
+    *error = "quaternion [w, x, y, z] has norm " + FormatNumber(v.norm()) + ", not 1";
+    *hint = "give a unit quaternion (to 1e-6; it is normalized)";
+    return false;
+  }
+  *q = v / v.norm();
+  return true;
+}
+
+// initial_attitude and initial_rates of a hinge with three free rotations (docs/model-format.md
+// "Initial attitude"). The quaternion is typed; R_PQ and the angles of the hinge's sequence
+// are shown converted (read-only). Setting either replaces theta1..3 initial (rate), so the
+// workbench applies these fields as whole-spec edits (undo restores the theta values).
+std::vector<FieldDescriptor> InitialAttitudeFields() {
+  using S = ModelSpec;
+  auto applies = [](const S& s, int i) { return HasThreeFreeRotations(s.hinges[i]); };
+  std::vector<FieldDescriptor> fields;
+  FieldDescriptor q;
+  q.key = "initial_attitude";
+  q.label = "Quaternion [w, x, y, z]";
+  q.kind = FieldKind::kText;
+  q.help = "R_PQ at t = 0 as a unit quaternion [w, x, y, z] (to 1e-6, normalized); replaces "
+           "theta1..3 initial. Empty: not given, the start comes from theta1..3 initial";
+  q.get = [](const S& s, int i) {
+    const HingeSpec& h = s.hinges[i];
+    return FieldValue(h.initial_quaternion ? FormatVectorText(*h.initial_quaternion) : std::string());
+  };
+  q.set = [](S* s, int i, const FieldValue& v) {
+    HingeSpec& h = s->hinges[i];
+    const std::string& text = std::get<std::string>(v);
+    Eigen::Vector4d quaternion;
+    std::string error, hint;
+    if (text.empty()) {  // back to Euler angles, at the same attitude
+      if (!h.initial_quaternion) return;
+      const Eigen::Vector3d theta = kinematics::CalcEulerAngles(h.sequence, InitialR_PQ(h));
+      for (int k = 0; k < 3; ++k) h.coordinates[k].initial = theta[k];
+      h.initial_quaternion.reset();
+    } else if (ParseQuaternionText(text, &quaternion, &error, &hint)) {
+      h.initial_quaternion = quaternion;
+      for (int k = 0; k < 3; ++k) h.coordinates[k].initial = 0.0;
+    }
+  };
+  q.parse = [](const S*, int, const std::string& text, FieldValue* value, std::string* error,
+               std::string* hint) {
+    if (text.empty()) {
+      *value = std::string();
+      return true;
+    }
+    Eigen::Vector4d quaternion;
+    if (!ParseQuaternionText(text, &quaternion, error, hint)) return false;
+    *value = FormatVectorText(quaternion);
+    return true;
+  };
+  fields.push_back(q);
+  FieldDescriptor matrix;
+  matrix.key = "initial_attitude.matrix";
+  matrix.label = "R_PQ (matrix)";
+  matrix.kind = FieldKind::kText;
+  matrix.help = "R_PQ at t = 0 (v_P = R_PQ v_Q), from the quaternion or theta1..3 initial; read-only";
+  matrix.get = [](const S& s, int i) {
+    const Eigen::Matrix3d R = InitialR_PQ(s.hinges[i]);
+    std::string text = "[";
+    char number[32];
+    for (int r = 0; r < 3; ++r) {
+      text += r ? ", [" : "[";
+      for (int c = 0; c < 3; ++c) {
+        std::snprintf(number, sizeof number, "%.6g", std::abs(R(r, c)) < 5e-16 ? 0.0 : R(r, c));
+        text += (c ? ", " : "") + std::string(number);
+      }
+      text += "]";
+    }
+    return FieldValue(text + "]");
+  };
+  fields.push_back(matrix);
+  FieldDescriptor angles;
+  angles.key = "initial_attitude.angles";
+  angles.label = "Angles (hinge sequence)";
+  angles.kind = FieldKind::kVector3;
+  angles.dimension = kAngle;
+  angles.help = "R_PQ at t = 0 as angles of the hinge's Euler sequence; read-only";
+  angles.get = [](const S& s, int i) {
+    const HingeSpec& h = s.hinges[i];
+    return FieldValue(kinematics::CalcEulerAngles(h.sequence, InitialR_PQ(h), ThetaInitial(h)));
+  };
+  fields.push_back(angles);
+  FieldDescriptor rates;
+  rates.key = "initial_rates";
+  rates.label = "Rates w_PQ (along Q)";
+  rates.kind = FieldKind::kVector3;
+  rates.dimension = kAngularRate;
+  rates.help = "w_PQ along Q at t = 0 (the results' w_x .. w_z); replaces theta1..3 rate";
+  rates.get = [](const S& s, int i) {
+    const HingeSpec& h = s.hinges[i];
+    if (h.initial_rates_Q) return FieldValue(*h.initial_rates_Q);
+    const Eigen::Vector3d rate(h.coordinates[0].rate, h.coordinates[1].rate, h.coordinates[2].rate);
+    return FieldValue(Eigen::Vector3d(kinematics::CalcPi<double>(h.sequence, ThetaInitial(h)) * rate));
+  };
+  rates.set = [](S* s, int i, const FieldValue& v) {
+    HingeSpec& h = s->hinges[i];
+    const Eigen::Vector3d& w_PQ_Q = std::get<Eigen::Vector3d>(v);
+    for (int k = 0; k < 3; ++k) h.coordinates[k].rate = 0.0;
+    if (w_PQ_Q.isZero(0.0)) h.initial_rates_Q.reset();  // the same start; the file stays short
+    else h.initial_rates_Q = w_PQ_Q;
+  };
+  fields.push_back(rates);
+  for (FieldDescriptor& f : fields) {
+    f.group = "initial attitude (quaternion)";
+    f.applies = applies;
+  }
+  return fields;
+}
+
 std::vector<FieldDescriptor> CoordinateFields(int k) {
   using S = ModelSpec;
   const std::string name = kHingeCoordinateNames[k];
@@ -275,10 +418,16 @@ std::vector<FieldDescriptor> CoordinateFields(int k) {
       spring("damping", "Damping", damping_dim, &SpringSpec::damping, "viscous damping"),
       spring("neutral", "Neutral", value_dim, &SpringSpec::neutral, "free length / neutral angle"),
   };
-  fields[1].applies = [coord](const S& s, int i) { return coord(s, i).mode != CoordinateMode::kPrescribed; };
-  fields[2].applies = [coord](const S& s, int i) {
+  // On a quaternion hinge given initial_attitude / initial_rates, theta1..3 initial / rate are
+  // replaced (the file must not hold both): their rows go.
+  fields[1].applies = [coord, k](const S& s, int i) {
+    return coord(s, i).mode != CoordinateMode::kPrescribed &&
+           !(k < 3 && s.hinges[i].initial_quaternion && HasThreeFreeRotations(s.hinges[i]));
+  };
+  fields[2].applies = [coord, k](const S& s, int i) {
     const CoordinateMode m = coord(s, i).mode;
-    return m == CoordinateMode::kFree || m == CoordinateMode::kCommanded;
+    return (m == CoordinateMode::kFree || m == CoordinateMode::kCommanded) &&
+           !(k < 3 && s.hinges[i].initial_rates_Q && HasThreeFreeRotations(s.hinges[i]));
   };
   FieldDescriptor prescribed = Function<TimeFunctionSpec>(
       base + "prescribed", "Prescribed", value_dim,
@@ -373,6 +522,7 @@ std::vector<FieldDescriptor> MakeHingeFields() {
     SetHingeType(&s->hinges[i], std::get<std::string>(v));
   };
   fields.push_back(type);
+  for (FieldDescriptor& f : InitialAttitudeFields()) fields.push_back(std::move(f));
   for (const char* side : {"p", "q"})
     for (FieldDescriptor& f : HingePointFields(side)) fields.push_back(std::move(f));
   for (int k = 0; k < 6; ++k)

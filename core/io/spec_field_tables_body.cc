@@ -112,18 +112,17 @@ void AppendFlexibleBodyFields(std::vector<FieldDescriptor>* fields) {
   modes.applies = IsFlexible;
   fields->push_back(Group(modes, "flexible"));
 
-  // modes: [k1, k2, ...] of a finite_element body: which mode-shape columns were chosen.
+  // modes: [k1, k2, ...]: which mode-shape columns (finite_element) or modes of the given modal
+  // integrals were chosen.
   FieldDescriptor numbers = Text("flexible.mode_numbers", "Mode numbers", nullptr,
-                                 "the mode-shape columns chosen by 'modes: [k1, k2, ...]' (empty: the first N)");
+                                 "the modes chosen by 'modes: [k1, k2, ...]' (empty: the first N)");
   numbers.get = [](const S& s, int i) {
     std::string text;
     for (int k : s.bodies[i].flexible->mode_numbers) text += (text.empty() ? "" : ", ") + std::to_string(k);
     return FieldValue(text.empty() ? text : "[" + text + "]");
   };
   numbers.set = nullptr;  // read-only: the modal matrices hold only the chosen modes
-  numbers.applies = [](const S& s, int i) {
-    return IsFlexible(s, i) && s.bodies[i].flexible->source == FlexibleSpec::Source::kFiniteElement;
-  };
+  numbers.applies = IsFlexible;
   fields->push_back(Group(numbers, "flexible"));
 
   // The file's damping: {ratios: [...]}, one ratio for every mode: [C] = diag(2 zeta omega_k)

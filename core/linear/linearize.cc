@@ -45,12 +45,21 @@ class Evaluator {
   int count_ = 0;
 };
 
+// Halvings whose estimates can be chosen: below 2^-kUsefulHalvings of the first step (1.5e-10 |q|
+// for the 1 % start) the difference f(1/2) - f(0) keeps fewer than 6 digits of a function
+// evaluated to ~1e-16 relative, and an engine's iterations (loop closure to 1e-14) make f
+// piecewise there. The report halves on (to max_halvings) for its convergence test only.
+constexpr int kUsefulHalvings = 26;
+
 // CR-144020 eqs. III-14 to III-17 with the halving strategy of section III.A.
 Eigen::VectorXd ReportColumn(Evaluator& F, const Eigen::VectorXd& v0, const Eigen::VectorXd& f0,
                              int j, const LinearizationOptions& o, int* halvings, double* step,
                              Eigen::VectorXd* error, bool* converged) {
   const double q0 = v0(j);
-  double delta = q0 != 0.0 ? o.relative_perturbation * std::abs(q0) : o.zero_perturbation;
+  // A value whose 1 % step would be below 1e-3 of the zero step (a coordinate that round-off left
+  // at 1e-18 after a nonlinear run) is perturbed as 0 is: such a step leaves only round-off in f.
+  const double relative_step = o.relative_perturbation * std::abs(q0);
+  double delta = relative_step >= 1e-3 * o.zero_perturbation ? relative_step : o.zero_perturbation;
   auto at = [&](double eta) {
     Eigen::VectorXd v = v0;
     v(j) = q0 + eta * delta;
@@ -58,17 +67,33 @@ Eigen::VectorXd ReportColumn(Evaluator& F, const Eigen::VectorXd& v0, const Eige
   };
   Eigen::VectorXd f1 = at(1.0);
   Eigen::VectorXd fh = at(0.5);
-  auto estimate = [&]() -> Eigen::VectorXd { return (-3.0 * f0 + 4.0 * fh - f1) / delta; };
+  // e = -3 f(0) + 4 f(1/2) - f(1) as differences: exactly 0 where f does not change (-3 f(0)
+  // alone rounds, 4e-4 after a 1e-5 step for an orbit radius of 7e6 m).
+  auto estimate = [&]() -> Eigen::VectorXd { return (4.0 * (fh - f0) - (f1 - f0)) / delta; };
   Eigen::VectorXd prev = estimate();
   const double rel = 0.5 * std::pow(10.0, 1 - o.significant_digits);
   *converged = false;
   *halvings = 0;
+  // Each element that has agreed (met the test below) is its own estimate: from the halving where
+  // it first agrees it follows its estimates while their change shrinks and stops at the first
+  // one that does not (the truncation/round-off crossover, as in Ridders' tableau). The halvings
+  // go on until the column's slowest element agrees, and past its crossover an element only gains
+  // round-off, 3 ulp(f) / delta: an output row of large magnitude (the angular momentum H_z ~ 1e3
+  // N m s of a spinning beam) is noise at the step a small, noisy A entry of the same column
+  // still asks for. An element still dominated by truncation keeps the last estimate, the
+  // report's own answer. Without convergence the column's estimate is that of the halving whose
+  // change was least over the column, not the last one (halving on past the crossover only adds
+  // round-off), for every element that had not agreed by then: at steps near the resolution of
+  // an engine's iterations (a loop closure solved to 1e-14) f is piecewise, and an element can
+  // "agree" on the slope of a piece.
+  const Eigen::Index rows = prev.size();
+  Eigen::VectorXd own = prev, own_change = Eigen::VectorXd::Zero(rows);
+  std::vector<char> frozen(static_cast<size_t>(rows), 0);
+  std::vector<int> agreed_at(static_cast<size_t>(rows), 0);  // 0: not yet
   Eigen::VectorXd est = prev;
-  // Without convergence the column is the estimate that changed least between two halvings, not
-  // the last one: halving on past the truncation/round-off crossover only adds round-off.
-  Eigen::VectorXd best = est, best_prev = prev;
-  double best_change = std::numeric_limits<double>::infinity();
-  double best_step = delta;
+  Eigen::VectorXd column_best = est, column_best_prev = prev;
+  double column_best_change = std::numeric_limits<double>::infinity();
+  int column_best_h = 0;
   for (int h = 1; h <= o.max_halvings; ++h) {
     delta *= 0.5;
     f1 = fh;       // old eta = 1/2 is the new eta = 1
@@ -76,35 +101,54 @@ Eigen::VectorXd ReportColumn(Evaluator& F, const Eigen::VectorXd& v0, const Eige
     est = estimate();
     *halvings = h;
     bool all = true;
-    for (Eigen::Index i = 0; i < est.size(); ++i) {
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      const size_t k = static_cast<size_t>(i);
+      const double change = std::abs(est(i) - prev(i));
       // agreement to N significant digits, with a floor at the round-off level of the difference
       const double noise = 100.0 * kEps * (std::abs(f0(i)) + std::abs(fh(i)) + std::abs(f1(i))) / delta;
-      if (std::abs(est(i) - prev(i)) > rel * std::abs(est(i)) + noise) {
-        all = false;
-        break;
+      const bool agrees = change <= rel * std::abs(est(i)) + noise;
+      all = all && agrees;  // the report's test: every element at the same halving
+      if (h > kUsefulHalvings) continue;  // the estimates below are chosen from the steps above
+      if (agreed_at[k] > 0) {
+        if (!frozen[k] && change < own_change(i)) {
+          own(i) = est(i);
+          own_change(i) = change;
+        } else {
+          frozen[k] = 1;
+        }
+      } else if (agrees) {
+        agreed_at[k] = h;
+        own(i) = est(i);
+        own_change(i) = change;
       }
     }
-    if (all) {
+    if (all) {  // (beyond kUsefulHalvings: the values come from the steps above, below)
       *converged = true;
       break;
     }
     const double change = (est - prev).lpNorm<Eigen::Infinity>();
-    if (change < best_change) {
-      best_change = change;
-      best = est;
-      best_prev = prev;
-      best_step = delta;
+    if (h <= kUsefulHalvings && change < column_best_change) {
+      column_best_change = change;
+      column_best = est;
+      column_best_prev = prev;
+      column_best_h = h;
     }
     prev = est;
   }
-  if (!*converged) {
-    est = best;
-    prev = best_prev;
-    delta = best_step;
-  }
   *step = delta;
-  *error = (est - prev).cwiseAbs() / 3.0;  // O(delta^2) error: the last change / (4 - 1)
-  return est;
+  Eigen::VectorXd best = est;
+  *error = Eigen::VectorXd::Zero(rows);  // max_halvings = 0: the first estimate, unchecked
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const int at = agreed_at[static_cast<size_t>(i)];
+    if (at > 0 && ((*converged && *halvings <= kUsefulHalvings) || at <= column_best_h)) {
+      best(i) = own(i);
+      (*error)(i) = own_change(i) / 3.0;  // O(delta^2) error: the last change / (4 - 1)
+    } else if (*halvings > 0) {
+      best(i) = column_best(i);
+      (*error)(i) = std::abs(column_best(i) - column_best_prev(i)) / 3.0;
+    }
+  }
+  return best;
 }
 
 // Central differences with Richardson extrapolation (Ridders 1982), element-wise best estimate.

@@ -6,8 +6,15 @@
 //  * kReportQuadratic -- the report's method, faithfully: for each variable q a quadratic is fit
 //    through f at eta = 0, 1/2, 1 (III-6 to III-14), f'(0) = e / (q_(i+2) - q_(i)) with
 //    e = -3 f(0) + 4 f(1/2) - f(1) (III-15 to III-17). The initial perturbation is 1 % of |q|
-//    (1e-5 when q = 0); it is halved (reusing f(1/2) as the new f(1): one new evaluation per
+//    (1e-5 when q = 0, or when 1 % of |q| is below 1e-3 of that: |q| < 1e-6, a value round-off
+//    left near 0); it is halved (reusing f(1/2) as the new f(1): one new evaluation per
 //    halving) until two successive estimates of every element agree to `significant_digits`.
+//    f(1/2) - f(0) and f(1) - f(0) are formed first (exactly 0 where f does not change). Each
+//    element that has agreed follows its estimates while their change shrinks (the last one
+//    while truncation dominates, the report's answer; an earlier one for a row that further
+//    halvings only add round-off to, e.g. a large angular momentum H_z); without convergence the
+//    others take the halving of least change over the column. Values come from the first 26
+//    halvings only (steps >= 1.5e-8 of the first); the report's test may halve on to max_halvings.
 //  * kRichardson (default) -- central differences with Richardson extrapolation (Ridders'
 //    tableau, step ratio 1.4), error estimate per element; about 10 significant digits for smooth f.
 // A variable the functions do not depend on gives an exactly zero column with either method.
@@ -33,7 +40,7 @@ struct LinearizationOptions {
   // kReportQuadratic
   int significant_digits = 5;          ///< agreement required between successive halvings
   double relative_perturbation = 0.01; ///< initial step = 1 % of |q| ...
-  double zero_perturbation = 1e-5;     ///< ... or this when q == 0
+  double zero_perturbation = 1e-5;     ///< ... or this when q == 0 (or 1 % of |q| < 1e-3 of this)
   int max_halvings = 40;
   // kRichardson
   /// Initial step for variable j: richardson_initial_step * max(|q_j|, scale_j) with scale_j from

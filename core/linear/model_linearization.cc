@@ -28,6 +28,7 @@
 #include "core/dynamics/sensor_outputs.h"
 #include "core/dynamics/state_derivative.h"
 #include "core/integration/simulator.h"
+#include "core/kinematics/rotation.h"
 #include "core/model/model.h"
 
 namespace flexdyn::linear {
@@ -236,17 +237,37 @@ std::vector<int> LinearInputCommands(const Model& model) {
   return out;
 }
 
+// Whether a state signal can be an output of the linear model about model state y_ref: not the
+// closure error (an RMS, not differentiable where the loops close), and the Euler angles of a
+// quaternion hinge only away from the sequence singularity (|cos theta2| or |sin theta2| >=
+// kEulerOutputMargin at y_ref; at gimbal lock, where an LVLH-held attitude may sit, the angles
+// have no derivative: hinge.<h>.phi_x..z and dtheta are the attitude outputs there).
+constexpr double kEulerOutputMargin = 1e-2;
+constexpr int kClosureErrorMonitor = 7;  // StateSignal::Kind::kMonitor index (H_x..energy: 0..6)
+std::vector<bool> LinearOutputSignals(const Model& model, double t, const Eigen::VectorXd& y_ref) {
+  std::vector<bool> ok(model.control_signal_names().size(), true);
+  dynamics::Workspace ws(model);
+  EvalModel(model, t, y_ref, Eigen::VectorXd(), &ws);  // the Euler angles of y_ref
+  for (const StateSignal& ss : model.state_signals()) {
+    const size_t k = static_cast<size_t>(ss.signal);
+    if (ss.kind == StateSignal::Kind::kMonitor && ss.index == kClosureErrorMonitor) ok[k] = false;
+    if (ss.kind == StateSignal::Kind::kEulerAngle) {
+      const double theta2 = ws.hinges[static_cast<size_t>(ss.hinge)].coords.theta(1);
+      ok[k] = kinematics::SingularityMeasure(model.hinge(ss.hinge).sequence, theta2) >= kEulerOutputMargin;
+    }
+  }
+  return ok;
+}
+
 // The state signals (Model::state_signals(): indices into control_signal_names()) that are not
-// linear states already: quaternion components, dependent rates and positions. Outputs of the
-// linear model after the sensor signals. Not the Euler angles of quaternion hinges (singular at
-// the sequence's gimbal lock, where an LVLH-held attitude may sit; dtheta is the linear
-// attitude), nor the monitors: the report method's fit (--method report) does not converge on
-// them for a spinning flexible body (samples/spinning_beam.yaml: H_z columns off by 1e6 while
-// Richardson gives the exact J), so they stay controller signals only for now.
-std::vector<int> ExtraSignalOutputs(const Model& model, const std::vector<std::string>& z_names) {
+// linear states already and can be linear outputs (LinearOutputSignals): quaternion components,
+// Euler angles and rotation vectors of quaternion hinges, dependent rates and positions, the
+// monitors H_x..H_z, L_x..L_z, energy. Outputs of the linear model after the sensor signals.
+std::vector<int> ExtraSignalOutputs(const Model& model, const std::vector<std::string>& z_names,
+                                    const std::vector<bool>& allowed) {
   std::vector<int> out;
   for (const StateSignal& ss : model.state_signals()) {
-    if (ss.kind == StateSignal::Kind::kEulerAngle || ss.kind == StateSignal::Kind::kMonitor) continue;
+    if (!allowed[static_cast<size_t>(ss.signal)]) continue;
     const std::string& name = model.control_signal_names()[static_cast<size_t>(ss.signal)];
     if (std::find(z_names.begin(), z_names.end(), name) == z_names.end()) out.push_back(ss.signal);
   }
@@ -509,7 +530,8 @@ bool MakeModelLinearizationProblem(const OperatingPointRequest& request,
   const std::shared_ptr<const StateMap>& map = op.map;
   const double t = op.t;
   const std::vector<int> commands = LinearInputCommands(*model);
-  const std::vector<int> extra_outputs = ExtraSignalOutputs(*model, map->names());
+  const std::vector<int> extra_outputs =
+      ExtraSignalOutputs(*model, map->names(), LinearOutputSignals(*model, t, map->y_ref()));
   problem->f = MakeModelFunction(model, map, commands, extra_outputs);
   problem->t = t;
   problem->x0 = map->z_ref();
@@ -580,13 +602,11 @@ bool LinearizeModelPlantController(const OperatingPointRequest& request,
   const int nb = static_cast<int>(commands.size());
   AppendNew(control->driven_commands(), &commands);
   std::vector<int> plant_outputs = signals;  // then the signals no controller reads
-  std::vector<bool> skip(model->control_signal_names().size(), false);  // as ExtraSignalOutputs
-  for (const StateSignal& ss : model->state_signals())
-    skip[static_cast<size_t>(ss.signal)] =
-        ss.kind == StateSignal::Kind::kEulerAngle || ss.kind == StateSignal::Kind::kMonitor;
+  // as ExtraSignalOutputs
+  const std::vector<bool> allowed = LinearOutputSignals(*model, t, map->y_ref());
   std::vector<int> all_signals;
-  for (size_t i = 0; i < skip.size(); ++i)
-    if (!skip[i]) all_signals.push_back(static_cast<int>(i));
+  for (size_t i = 0; i < allowed.size(); ++i)
+    if (allowed[i]) all_signals.push_back(static_cast<int>(i));
   AppendNew(all_signals, &plant_outputs);
   // Linear states: the controllers' continuous states are a block of the model state.
   const int c0 = model->control_state_offset(), nc = control->num_continuous_states();

@@ -13,8 +13,10 @@
 //    then the controller commands (Model::control_command_names()) except the hinge/modal
 //    actuators that no controller drives and the model does not declare (same as the forces).
 //  * Outputs: z itself, then the sensor signals of core/dynamics/sensor_outputs.h (III-20), then
-//    the state signals that are not in z (quaternion components, dependent rates and positions,
-//    not the Euler angles of quaternion hinges nor the monitors).
+//    the state signals that are not in z (dependent rates and positions; of quaternion hinges the
+//    components q_w..q_z, Euler angles theta1..3 unless the operating point is within 1e-2 of
+//    their gimbal lock, rotation vector phi_x..z; the monitors H_x..H_z, L_x..L_z, energy, not
+//    closure_error).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -108,8 +110,7 @@ bool LinearizeModel(const OperatingPointRequest& request, const LinearizationOpt
 ///    removed from the linear state, held at the operating point), inputs = the loop commands
 ///    (B, then the other commands the controllers drive, as deviations from their operating-point
 ///    values), outputs = Model::control_signal_names() (X_ss, then the other signals the
-///    controllers read, then the rest except the Euler angles of quaternion hinges and the
-///    monitors that no controller reads);
+///    controllers read, then the rest of the linear outputs' signals, as for LinearizeModel);
 ///  * controller: ControlSystem evaluated alone, states = its continuous states, inputs = the
 ///    loop signals (X_ss first), outputs = the loop commands (B first); sampled blocks are held at
 ///    their values (no continuous equivalent; a warning).

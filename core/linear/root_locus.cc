@@ -385,7 +385,9 @@ LocusPoint CalcGainAtPoint(const StateSpace& loop, const std::complex<double>& s
   const double a = std::abs(std::arg(p.k_complex)) * 180.0 / M_PI;  // in [0, 180]
   p.angle_error_deg = std::min(a, 180.0 - a);
   p.wn_rad_s = std::abs(s);
-  p.zeta = p.wn_rad_s > 0.0 ? -s.real() / p.wn_rad_s : -1.0;
+  // zeta = -cos(arg s) is undefined at s = 0 exactly: NaN, as MakeMode (eigen_analysis.h) gives
+  // for an eigenvalue at 0 -- not MATLAB's -1, which reads as "unstable".
+  p.zeta = p.wn_rad_s > 0.0 ? -s.real() / p.wn_rad_s : std::numeric_limits<double>::quiet_NaN();
   return p;
 }
 

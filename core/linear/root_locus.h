@@ -84,7 +84,7 @@ struct LocusPoint {
   double k = 0.0;                  ///< real part of k_complex
   double angle_error_deg = 0.0;    ///< arg(k_complex) distance to the nearest of 0 / 180 deg
   double wn_rad_s = 0.0;           ///< |s|
-  double zeta = 0.0;               ///< -Re(s)/|s|
+  double zeta = 0.0;               ///< -Re(s)/|s|; NaN for s = 0 exactly (undefined)
 };
 LocusPoint CalcGainAtPoint(const StateSpace& loop, const std::complex<double>& s);
 

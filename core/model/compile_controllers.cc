@@ -72,7 +72,8 @@ void WarnAboutUndrivenThermal(const ModelSpec& spec, const Model& M, Diagnostics
 }
 
 // The state signals (docs/model-format.md "controllers"): every position and speed, the Euler
-// angles of quaternion hinges and the appendix-D monitors, named as the results columns.
+// angles and rotation vectors of quaternion hinges and the appendix-D monitors, named as the
+// results columns (the rotation vectors hinge.<h>.phi_x..phi_z are signals only, no columns).
 void AddStateSignals(const Model& M, std::vector<std::string>* names, std::vector<StateSignal>* out) {
   auto add = [&](const std::string& name, StateSignal::Kind kind, int index, int hinge) {
     StateSignal ss;
@@ -92,6 +93,14 @@ void AddStateSignals(const Model& M, std::vector<std::string>* names, std::vecto
     if (!h.quaternion) continue;
     for (int i = 0; i < 3; ++i)
       add("hinge." + h.name + "." + kHingeCoordinateNames[i], StateSignal::Kind::kEulerAngle, i, k);
+  }
+  // The rotation vector phi = angle * axis of q_PQ (rad): a singularity-free attitude signal.
+  for (int k : M.tree_order()) {
+    const Hinge& h = M.hinge(k);
+    if (!h.quaternion) continue;
+    int i = 0;
+    for (const char* c : {"phi_x", "phi_y", "phi_z"})
+      add("hinge." + h.name + "." + c, StateSignal::Kind::kRotationVector, i++, k);
   }
   int i = 0;
   for (const char* m : {"H_x", "H_y", "H_z", "L_x", "L_y", "L_z", "energy", "closure_error"})

@@ -84,6 +84,8 @@ struct StateSignal {
     kSpeed,       ///< u(index): a speed of the full speed vector (dependent ones included)
     kEulerAngle,  ///< Euler angle `index` (0..2) of the quaternion hinge `hinge`
     kMonitor,     ///< H_x H_y H_z L_x L_y L_z energy closure_error: `index` 0..7
+    kRotationVector,  ///< component `index` (0..2) of phi = angle * axis of q_PQ (rad, |phi| <= pi)
+                      ///< of the quaternion hinge `hinge`
   };
   int signal = -1;  ///< index into Model::control_signal_names()
   Kind kind = Kind::kPosition;

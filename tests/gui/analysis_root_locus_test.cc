@@ -344,6 +344,18 @@ class AnalysisRootLocusTest : public QObject {
     const auto result = poles.last().at(0).value<std::shared_ptr<const flexdyn::widgets::ClosedLoopPolesResult>>();
     QCOMPARE(result->k, 5.0);
   }
+
+  // zeta is undefined for a pole exactly at s = 0: an empty cell (as `flexdyn-cli eig` leaves it),
+  // not -1 or "nan"; a pole just off the origin keeps its number.
+  void poleTableLeavesZetaOfAPoleAtTheOriginEmpty() {
+    flexdyn::widgets::PoleTableModel table;
+    Eigen::VectorXcd poles(2);
+    poles << std::complex<double>(0.0, 0.0), std::complex<double>(-1e-13, 0.0);
+    table.setPoles(poles);
+    const int zeta = flexdyn::widgets::PoleTableModel::kZeta;
+    QCOMPARE(table.data(table.index(0, zeta), Qt::DisplayRole).toString(), QString());
+    QCOMPARE(table.data(table.index(1, zeta), Qt::DisplayRole).toString(), QStringLiteral("1.0000"));
+  }
 };
 
 int main(int argc, char** argv) {

@@ -1,9 +1,10 @@
 // The function-of-time editor in the workbench's property form, driven by real widgets: a
 // prescribed sinusoid's amplitude typed with a unit, a wheel torque made inconsistent, a type
-// switched in the combo box, a polynomial typed as a list, a held arrow as one undo step, and
-// the load components. References: the model file's values (samples/gimballed_antenna.yaml,
-// reaction_wheel_bus.yaml, hub_appendage_loads.yaml), the core's evaluators (TimeFunction,
-// LoadFunction) at the preview's own sample times, and the constructors' messages.
+// switched in the combo box, a polynomial typed as a list, a held arrow as one undo step, a
+// table's after_end choice (undo, save and reopen), and the load components. References: the
+// model file's values (samples/gimballed_antenna.yaml, reaction_wheel_bus.yaml,
+// hub_appendage_loads.yaml), the core's evaluators (TimeFunction, LoadFunction) at the preview's
+// own sample times, the compiler's warning, and the constructors' messages.
 #include <QAbstractItemView>
 #include <QComboBox>
 #include <QLabel>
@@ -14,7 +15,9 @@
 #include <qwt_plot_curve.h>
 #include <stdexcept>
 
+#include "app/workbench/file_controller.h"
 #include "app/workbench/main_window.h"
+#include "core/io/model_file.h"
 #include "core/io/units.h"
 #include "core/model/load_function.h"
 #include "core/model/time_function.h"
@@ -275,6 +278,117 @@ class TimeFunctionEditorTest : public QObject {
     ExpectPreviewIsTheCoreFunction(editor, 60.0, [&](double t) { return TimeFunction(spun).Value(t); });
     w->document()->undoStack()->undo();
     QCOMPARE(w->document()->spec().hinges[1].coordinates[2].prescribed.duration, 20.0);
+  }
+
+  // A prescribed table's after_end: "not given" shows the default's warning (the compiler's
+  // too), hold_rate / error are chosen in the combo box, each one undo step, the preview is the
+  // core's function with that choice, and the file saved and read back holds it. Load-function
+  // tables have no after_end (the file takes it for prescribed motion only).
+  void tableAfterEndChosenUndoneSavedAndReopened() {
+    auto w = OpenSample("gimballed_antenna.yaml");
+    QVERIFY(w);
+    ClickTreeItem(w.get(), "azimuth");
+    TimeFunctionEditor* editor = Editor(w.get(), "coordinates.theta3.prescribed");
+    QVERIFY(editor);
+    QVERIFY(editor->afterEndBox() == nullptr);  // spin_up: no table
+    auto prescribed = [&]() -> const TimeFunctionSpec& {
+      return w->document()->spec().hinges[1].coordinates[2].prescribed;
+    };
+    ChooseInCombo(editor->typeBox(), "table");
+    QCOMPARE(prescribed().kind, TimeFunctionSpec::Kind::kTable);
+    QLineEdit* list = editor->listEdit();
+    QVERIFY(list);
+    ShowInScrollArea(list);
+    list->setFocus();
+    list->selectAll();
+    QTest::keyClicks(list, "0, 0; 10 s, 20 deg; 20 s, 30 deg");
+    QTest::keyClick(list, Qt::Key_Return);
+    QCOMPARE(prescribed().table_time, (std::vector<double>{0, 10, 20}));
+    QCOMPARE(w->document()->undoStack()->count(), 2);
+    QComboBox* after_end = editor->afterEndBox();
+    QVERIFY(after_end);
+    QCOMPARE(after_end->count(), 4);
+    QCOMPARE(after_end->currentIndex(), 0);  // not given
+    QCOMPARE(prescribed().after_end, TimeFunctionSpec::AfterEnd::kUnspecified);
+    // t_end = 60 s is past the table's 20 s: the editor says what the default does, and the
+    // compiler warns.
+    QVERIFY2(editor->afterEndNote().startsWith("Not given: after t = 20 s the last value is held"),
+             qPrintable(editor->afterEndNote()));
+    auto* note = editor->findChild<QLabel*>("afterEndNote");
+    QVERIFY(note);
+    QTRY_VERIFY(note->isVisible());
+    QCOMPARE(note->text(), editor->afterEndNote());
+    auto warns = [&] {
+      if (!t::WaitCompiled(w->document())) return false;
+      for (const flexdyn::Diagnostic& d : w->document()->diagnostics().items())
+        if (d.severity == flexdyn::Severity::kWarning && d.message.find("the table ends at t = 20 s") != std::string::npos)
+          return true;
+      return false;
+    };
+    QVERIFY(warns());
+    SavePicture(editor, "table_after_end_not_given");
+
+    ChooseInCombo(after_end, "hold_rate");
+    QCOMPARE(prescribed().after_end, TimeFunctionSpec::AfterEnd::kHoldRate);
+    QCOMPARE(w->document()->undoStack()->count(), 3);
+    QVERIFY(editor->afterEndNote().isEmpty());
+    QVERIFY(!note->isVisible());
+    QVERIFY(!warns());
+    const TimeFunctionSpec hold_rate = prescribed();
+    ExpectPreviewIsTheCoreFunction(editor, 60.0, [&](double t) { return TimeFunction(hold_rate).Value(t); });
+    QVERIFY(TimeFunction(hold_rate).Value(60.0) > 30 * kDeg);  // on past the table's end
+    ShowInScrollArea(editor->preview());
+    SavePicture(editor, "table_after_end_hold_rate");
+    SavePicture(w.get(), "table_after_end_window");
+
+    ChooseInCombo(after_end, "error");
+    QCOMPARE(prescribed().after_end, TimeFunctionSpec::AfterEnd::kError);
+    QVERIFY(editor->afterEndNote().startsWith("A run past t = 20 s is refused"));
+    QCOMPARE(note->text(), editor->afterEndNote());
+    QVERIFY(note->isVisible());
+    QCOMPARE(w->document()->undoStack()->count(), 4);
+
+    // Undo, undo: hold_rate, then not given again; redo.
+    w->document()->undoStack()->undo();
+    QCOMPARE(prescribed().after_end, TimeFunctionSpec::AfterEnd::kHoldRate);
+    QCOMPARE(editor->afterEndBox()->currentText(), QString("hold_rate"));
+    w->document()->undoStack()->undo();
+    QCOMPARE(prescribed().after_end, TimeFunctionSpec::AfterEnd::kUnspecified);
+    QCOMPARE(editor->afterEndBox()->currentIndex(), 0);
+    QVERIFY(!editor->afterEndNote().isEmpty());
+    w->document()->undoStack()->redo();
+    QCOMPARE(prescribed().after_end, TimeFunctionSpec::AfterEnd::kHoldRate);
+
+    // Saved and read back.
+    const QString path = t::ScratchDir("time_function_after_end") + "/antenna_table.yaml";
+    QVERIFY(w->files()->saveTo(path));
+    flexdyn::Diagnostics d;
+    const flexdyn::ModelSpec back = flexdyn::io::ReadModelFile(path.toStdString(), &d);
+    QVERIFY2(!d.has_errors(), d.FormatAll().c_str());
+    // (The spin_up parameters the editor keeps for switching back are not in the file.)
+    const TimeFunctionSpec& read = back.hinges[1].coordinates[2].prescribed;
+    QCOMPARE(read.kind, TimeFunctionSpec::Kind::kTable);
+    QCOMPARE(read.table_time, prescribed().table_time);
+    QCOMPARE(read.table_value, prescribed().table_value);
+    QCOMPARE(back.hinges[1].coordinates[2].prescribed.after_end, TimeFunctionSpec::AfterEnd::kHoldRate);
+    auto reopened = std::make_unique<MainWindow>(QString(), 0);
+    QVERIFY(reopened->document()->load(path, &d));
+    reopened->select({SpecSection::kHinge, 1});
+    auto* shown = qobject_cast<TimeFunctionEditor*>(
+        reopened->propertyForm()->editorFor("coordinates.theta3.prescribed"));
+    QVERIFY(shown && shown->afterEndBox());
+    QCOMPARE(shown->afterEndBox()->currentText(), QString("hold_rate"));
+
+    // A load function's table: no after_end.
+    TimeFunctionEditor load(flexdyn::io::FindField(SpecSection::kWheel, "torque"));
+    LoadFunctionSpec torque;
+    torque.kind = LoadFunctionSpec::Kind::kTimeFunction;
+    torque.function.kind = TimeFunctionSpec::Kind::kTable;
+    torque.function.table_time = {0, 1};
+    torque.function.table_value = {0, 1};
+    load.setValue(torque);
+    QCOMPARE(load.typeBox()->currentText(), QString("table"));
+    QVERIFY(load.listEdit() && !load.afterEndBox());
   }
 
   void loadComponentsAreEditable() {

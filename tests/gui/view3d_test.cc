@@ -1,6 +1,7 @@
 // The VTK 3-D view (widgets/view3d): actors per sample, body poses and deformed FE nodes against
 // the core's PoseEvaluator on a real run, mode animation, screenshot, playback (play, scrub,
-// growing history), wheel markers, camera presets and the reduced render resolution.
+// growing history), wheel markers, force elements, camera presets and the reduced render
+// resolution.
 // Run under xvfb-run (Mesa llvmpipe); the screenshot is kept in the scratch folder.
 #include <QApplication>
 #include <QCheckBox>
@@ -16,6 +17,7 @@
 #include <QtTest>
 #include <cmath>
 #include <vtkCamera.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -94,6 +96,7 @@ class View3dTest : public QObject {
   void playbackBarPlaysAndScrubs();
   void growingHistoryIsPlayed();
   void wheelMarkersAvoidAliasing();
+  void forceElementsFollowThePose();
   void cameraPresetsAndReducedResolution();
 };
 
@@ -432,6 +435,86 @@ void View3dTest::wheelMarkersAvoidAliasing() {
   view->reshowPose();
   QVERIFY(view->scene().wheel(0).marker().divisor > 1);
   QVERIFY(view->vtkWidget()->toolTip().contains("stroboscopic"));
+}
+
+void View3dTest::forceElementsFollowThePose() {
+  const Sample s = LoadSample("tethered_probe.yaml");
+  QVERIFY(s.model);
+  const auto history = Run(s, 12.0, 0.1);
+  QVERIFY(history->num_rows() >= 100);
+  View3dPanel panel;
+  panel.resize(800, 600);
+  panel.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&panel));
+  panel.setRun(s.model, s.spec, history);
+  View3d* view = panel.view();
+  QCOMPARE(view->scene().num_force_elements(), 2);
+  const ForceElementActors& isolator = view->scene().force_element(0);
+  const ForceElementActors& tether = view->scene().force_element(1);
+  QCOMPARE(isolator.layout().name, std::string("isolator"));
+  QVERIFY(isolator.layout().bushing);
+  QVERIFY(isolator.marker_actor() && isolator.from_triad() && isolator.to_triad());
+  QCOMPARE(tether.layout().name, std::string("tether"));
+  QVERIFY(tether.layout().tension_only);
+  QVERIFY(tether.marker_actor() == nullptr);
+
+  // Every row: the tether runs from the core's point A to its point B, dashed exactly when the
+  // core says slack; the bushing's triads are the core's triads A and B (scaled).
+  dynamics::PoseEvaluator core(s.model);
+  int slack_rows = 0, taut_rows = 0;
+  double worst = 0.0;
+  Eigen::Vector3d first_B = Eigen::Vector3d::Zero();
+  double moved_B = 0.0;
+  for (int row = 0; row < history->num_rows(); row += 2) {  // 0.2 s apart; taut for ~0.6 s
+    panel.showTime(history->Row(row)(0) + 1e-9);
+    QCOMPARE(panel.player()->currentRow(), row);
+    const dynamics::SystemPose& pose = core.EvaluateRow(history->Row(row));
+    const dynamics::ForceElementPose& t = pose.force_elements[1];
+    const Eigen::MatrixXd line = tether.DisplayedLinePoints_N();
+    QVERIFY(line.rows() >= 2);
+    worst = std::max({worst, (line.row(0).transpose() - t.from.p_NF_N).norm(),
+                      (line.row(line.rows() - 1).transpose() - t.to.p_NF_N).norm()});
+    QCOMPARE(tether.dashed(), t.slack);
+    QCOMPARE(line.rows() > 2, t.slack);  // dashes, or one solid segment
+    (t.slack ? slack_rows : taut_rows)++;
+    if (row == 0) first_B = t.to.p_NF_N;
+    moved_B = std::max(moved_B, (view->pose().force_elements[1].to.p_NF_N - first_B).norm());
+    for (const auto& [triad, X] : {std::pair{isolator.from_triad(), pose.force_elements[0].from},
+                                   std::pair{isolator.to_triad(), pose.force_elements[0].to}}) {
+      const Eigen::Matrix4d M = UserTransform(triad);
+      const double scale = M.block<3, 1>(0, 0).norm();
+      worst = std::max({worst, (M.topRightCorner<3, 1>() - X.p_NF_N).norm(),
+                        (M.topLeftCorner<3, 3>() / scale - X.R_NF).norm()});
+    }
+  }
+  QVERIFY2(worst < 1e-12, qPrintable(QString("force-element actors off by %1").arg(worst)));
+  QVERIFY(slack_rows > 0 && taut_rows > 0);  // the tether goes taut and slack again
+  QVERIFY2(moved_B > 1.0, qPrintable(QString("the probe moved %1 m").arg(moved_B)));
+  QVERIFY(QString(view->scene().text_actor()->GetInput()).contains("tether: l = "));
+  view->setForceElementsVisible(false);
+  QVERIFY(!tether.line_actor()->GetVisibility() && !isolator.from_triad()->GetVisibility());
+  QVERIFY(!QString(view->scene().text_actor()->GetInput()).contains("tether"));
+  view->setForceElementsVisible(true);
+  QVERIFY(tether.line_actor()->GetVisibility());
+
+  // A plain spring is a coil from A to B, warm in tension, cool in compression.
+  ForceElementActors spring(ForceElementLayout{"strut", false, false});
+  dynamics::ForceElementPose strut;
+  strut.from.p_NF_N = {0, 0, 1};
+  strut.to.p_NF_N = {2, 0, 1};
+  strut.tension = 5.0;
+  spring.SetPose(strut, 3.0);
+  const Eigen::MatrixXd coil = spring.DisplayedLinePoints_N();
+  QVERIFY(coil.rows() > 20);
+  QVERIFY((coil.row(0).transpose() - strut.from.p_NF_N).norm() < 1e-15);
+  QVERIFY((coil.row(coil.rows() - 1).transpose() - strut.to.p_NF_N).norm() < 1e-15);
+  QVERIFY(coil.col(0).minCoeff() >= 0.0 && coil.col(0).maxCoeff() <= 2.0);  // between A and B
+  double warm[3], cool[3];
+  spring.line_actor()->GetProperty()->GetColor(warm);
+  strut.tension = -5.0;
+  spring.SetPose(strut, 3.0);
+  spring.line_actor()->GetProperty()->GetColor(cool);
+  QVERIFY(warm[0] > warm[2] && cool[2] > cool[0]);
 }
 
 void View3dTest::cameraPresetsAndReducedResolution() {

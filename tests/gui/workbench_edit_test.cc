@@ -1,8 +1,10 @@
 // The workbench's property editing through real widgets: typed values with units (converted as
 // the file reader converts them), invalid input flagged with the reader's own message, a held
 // spin-box arrow as one undo step, delete with undo, and a diagnostic click selecting the
-// offending field. References: the model file's values (samples/dual_spin_damper.yaml), the
-// io::ParseQuantity message for the same text, and the undo stack's counts.
+// offending field, and a quaternion hinge's initial attitude and rates (a non-unit quaternion
+// refused). References: the model file's values (samples/dual_spin_damper.yaml,
+// rigid_tumbler.yaml), the io::ParseQuantity and reader messages for the same text, and the undo
+// stack's counts.
 #include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -408,6 +410,137 @@ class WorkbenchEditTest : public QObject {
     QCOMPARE(w->document()->undoStack()->count(), 0);
     QApplication::processEvents();
     QVERIFY(w->propertyForm()->grab().save(t::ScratchDir("screenshots-fe") + "/fe_body_form.png"));
+  }
+
+  // A hinge with three free rotations (quaternion attitude): initial_attitude typed as a
+  // quaternion (a non-unit one refused with the reader's message), R_PQ and the angles shown
+  // converted, initial_rates w_PQ_Q typed; each edit replaces theta1..3 initial / rate and is one
+  // undo step that restores them; the file saved and read back holds the values.
+  // References: samples/rigid_tumbler.yaml (theta rates 0.05, 0.6, 0.02 rad/s at zero attitude,
+  // sequence 123, so w_PQ_Q = theta_dot), a 30 deg rotation about x as [cos 15, sin 15, 0, 0].
+  void quaternionHingeAttitudeAndRates() {
+    auto w = OpenSample("rigid_tumbler.yaml");
+    QVERIFY(w);
+    ClickTreeItem(w.get(), "orbit");
+    QCOMPARE(w->selectedItem(), (SpecItem{SpecSection::kHinge, 0}));
+    flexdyn::widgets::PropertyForm* form = w->propertyForm();
+    auto hinge = [&]() -> const flexdyn::HingeSpec& { return w->document()->spec().hinges[0]; };
+    auto* quaternion = qobject_cast<QLineEdit*>(form->editorFor("initial_attitude"));
+    auto* matrix = qobject_cast<QLineEdit*>(form->editorFor("initial_attitude.matrix"));
+    QWidget* angles = form->editorFor("initial_attitude.angles");
+    QWidget* rates = form->editorFor("initial_rates");
+    QVERIFY(quaternion && matrix && angles && rates);
+    QCOMPARE(quaternion->text(), QString());  // not given: the start is theta1..3 initial
+    QVERIFY(quaternion->isEnabled());
+    QVERIFY(matrix->isReadOnly() && !angles->isEnabled());  // converted, read-only
+    QCOMPARE(matrix->text(), QString("[[1, 0, 0], [0, 1, 0], [0, 0, 1]]"));
+    auto component = [](QWidget* vector, int k) {
+      return vector->findChild<QuantitySpinBox*>(QString("component%1").arg(k));
+    };
+    QCOMPARE(component(rates, 0)->value(), 0.05);  // the theta rates, as w_PQ_Q
+    QCOMPARE(component(rates, 1)->value(), 0.6);
+    QCOMPARE(component(rates, 2)->value(), 0.02);
+    QVERIFY(form->editorFor("coordinates.theta1.initial"));
+    QVERIFY(form->editorFor("coordinates.theta2.rate"));
+
+    // A non-unit quaternion: refused with the reader's words, nothing changes.
+    flexdyn::ModelSpec probe = w->document()->spec();
+    probe.hinges[0].initial_quaternion = Eigen::Vector4d(1, 1, 0, 0);
+    flexdyn::Diagnostics reader;
+    (void)flexdyn::io::ReadModelText(flexdyn::io::FormatModelText(probe), "probe.yaml", &reader);
+    QString reader_message;
+    for (const flexdyn::Diagnostic& d : reader.items())
+      if (d.severity == flexdyn::Severity::kError && reader_message.isEmpty())
+        reader_message = QString::fromStdString(d.message + " (" + d.hint + ")");
+    QVERIFY(reader_message.startsWith("quaternion [w, x, y, z] has norm 1.41421"));
+    QSignalSpy errors(form, &flexdyn::widgets::PropertyForm::inputError);
+    quaternion->setFocus();
+    quaternion->selectAll();
+    QTest::keyClicks(quaternion, "[1, 1, 0, 0]");
+    QTest::keyClick(quaternion, Qt::Key_Return);
+    QVERIFY(!errors.isEmpty());
+    QCOMPARE(errors.last().at(0).toString(), reader_message);
+    QVERIFY(quaternion->styleSheet().contains("#ffd6d6"));  // marked red
+    QCOMPARE(quaternion->toolTip(), reader_message);
+    QVERIFY(!hinge().initial_quaternion);
+    QCOMPARE(w->document()->undoStack()->count(), 0);
+    QApplication::processEvents();
+    QVERIFY(w->grab().save(t::ScratchDir("screenshots-attitude-refused") + "/non_unit_quaternion.png"));
+
+    // A unit quaternion: 30 deg about x.
+    const double c = std::cos(M_PI / 12), s = std::sin(M_PI / 12);
+    quaternion->selectAll();
+    QTest::keyClicks(quaternion, QString("[%1, %2, 0, 0]").arg(c, 0, 'g', 17).arg(s, 0, 'g', 17));
+    QTest::keyClick(quaternion, Qt::Key_Return);
+    QVERIFY(hinge().initial_quaternion);
+    QVERIFY((*hinge().initial_quaternion - Eigen::Vector4d(c, s, 0, 0)).norm() < 1e-15);
+    QCOMPARE(w->document()->undoStack()->count(), 1);
+    for (int k = 0; k < 3; ++k) QCOMPARE(hinge().coordinates[k].initial, 0.0);
+    QTRY_VERIFY(!form->editorFor("coordinates.theta1.initial"));  // replaced: the rows go
+    matrix = qobject_cast<QLineEdit*>(form->editorFor("initial_attitude.matrix"));
+    angles = form->editorFor("initial_attitude.angles");
+    rates = form->editorFor("initial_rates");
+    QVERIFY(matrix && angles && rates);
+    QCOMPARE(matrix->text(), QString("[[1, 0, 0], [0, 0.866025, -0.5], [0, 0.5, 0.866025]]"));
+    QVERIFY(std::abs(component(angles, 0)->value() - M_PI / 6) < 1e-12);
+    QVERIFY(std::abs(component(angles, 1)->value()) < 1e-12);
+    QVERIFY(std::abs(component(angles, 2)->value()) < 1e-12);
+
+    // Rates: w_y typed; theta1..3 rate replaced.
+    QuantitySpinBox* wy = component(rates, 1);
+    t::LineEditOf(wy)->selectAll();
+    QTest::keyClicks(t::LineEditOf(wy), "0.3 rad/s");
+    QTest::keyClick(t::LineEditOf(wy), Qt::Key_Return);
+    QVERIFY(hinge().initial_rates_Q);
+    QCOMPARE(*hinge().initial_rates_Q, Eigen::Vector3d(0.05, 0.3, 0.02));
+    for (int k = 0; k < 3; ++k) QCOMPARE(hinge().coordinates[k].rate, 0.0);
+    QCOMPARE(w->document()->undoStack()->count(), 2);
+    QTRY_VERIFY(!form->editorFor("coordinates.theta2.rate"));
+    QVERIFY(t::WaitCompiled(w->document()));
+    QVERIFY2(!w->document()->hasErrors(), w->document()->diagnostics().FormatAll().c_str());
+    QApplication::processEvents();
+    QVERIFY(form->grab().save(t::ScratchDir("screenshots-attitude") + "/quaternion_hinge_form.png"));
+
+    // Undo restores the theta rates; undo again the Euler start; redo both.
+    w->document()->undoStack()->undo();
+    QVERIFY(!hinge().initial_rates_Q);
+    QCOMPARE(hinge().coordinates[1].rate, 0.6);
+    QTRY_VERIFY(form->editorFor("coordinates.theta2.rate"));
+    QCOMPARE(component(form->editorFor("initial_rates"), 1)->value(), 0.6);
+    w->document()->undoStack()->undo();
+    QVERIFY(!hinge().initial_quaternion);
+    QCOMPARE(qobject_cast<QLineEdit*>(form->editorFor("initial_attitude"))->text(), QString());
+    QVERIFY(!w->document()->isDirty());
+    w->document()->undoStack()->redo();
+    w->document()->undoStack()->redo();
+    QVERIFY(hinge().initial_quaternion && hinge().initial_rates_Q);
+
+    // Saved and read back: the file holds initial_attitude and initial_rates, no theta values.
+    const QString path = t::ScratchDir("attitude-edit") + "/tumbler_edited.yaml";
+    QVERIFY(w->files()->saveTo(path));
+    flexdyn::Diagnostics d;
+    const flexdyn::ModelSpec back = flexdyn::io::ReadModelFile(path.toStdString(), &d);
+    QVERIFY2(!d.has_errors(), d.FormatAll().c_str());
+    QVERIFY(back.hinges[0].initial_quaternion && back.hinges[0].initial_rates_Q);
+    QVERIFY((*back.hinges[0].initial_quaternion - *hinge().initial_quaternion).norm() < 1e-15);
+    QCOMPARE(*back.hinges[0].initial_rates_Q, Eigen::Vector3d(0.05, 0.3, 0.02));
+    auto reopened = std::make_unique<MainWindow>(QString(), 0);
+    QVERIFY(reopened->document()->load(path, &d));
+    reopened->select({SpecSection::kHinge, 0});
+    auto* shown = qobject_cast<QLineEdit*>(reopened->propertyForm()->editorFor("initial_attitude"));
+    QVERIFY(shown);
+    QCOMPARE(shown->text(), qobject_cast<QLineEdit*>(form->editorFor("initial_attitude"))->text());
+    QVERIFY2(shown->text().startsWith("[0.96592582628906"), qPrintable(shown->text()));
+
+    // Cleared: back to Euler angles at the same attitude (theta1 = 30 deg), one more undo step.
+    quaternion = qobject_cast<QLineEdit*>(form->editorFor("initial_attitude"));
+    quaternion->setFocus();
+    quaternion->selectAll();
+    QTest::keyClick(quaternion, Qt::Key_Delete);
+    QTest::keyClick(quaternion, Qt::Key_Return);
+    QVERIFY(!hinge().initial_quaternion);
+    QVERIFY(std::abs(hinge().coordinates[0].initial - M_PI / 6) < 1e-12);
+    QCOMPARE(w->document()->undoStack()->count(), 3);
   }
 
   void diagnosticClickSelectsTheField() {

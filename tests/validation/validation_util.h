@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -95,6 +98,30 @@ inline double MaxRelativeDrift(const std::vector<double>& x, double floor = 1e-1
   const double scale = std::max(std::abs(x.front()), floor);
   for (double v : x) worst = std::max(worst, std::abs(v - x.front()) / scale);
   return worst;
+}
+
+/// A root of `flexdyn-cli eig` (its rows: re, im, wn, f_Hz, zeta, tau_s).
+struct EigRoot {
+  double re, im, wn, zeta;
+};
+
+/// `flexdyn-cli eig MODEL`: the oscillatory roots (im > 0), ascending in wn.
+inline std::vector<EigRoot> RunEigOscillatory(const std::string& model) {
+  std::string out;
+  EXPECT_EQ(RunCli("eig " + model, &out), 0) << out;
+  std::vector<EigRoot> roots;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || !(std::isdigit(static_cast<unsigned char>(line[0])) || line[0] == '-')) continue;
+    std::vector<double> v;
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) v.push_back(std::strtod(cell.c_str(), nullptr));
+    if (v.size() >= 5 && v[1] > 0) roots.push_back({v[0], v[1], v[2], v[4]});
+  }
+  std::sort(roots.begin(), roots.end(), [](const EigRoot& a, const EigRoot& b) { return a.wn < b.wn; });
+  return roots;
 }
 
 }  // namespace flexdyn::test

@@ -2,6 +2,7 @@
 
 #include <QColor>
 #include <QString>
+#include <cmath>
 
 #include "core/linear/eigen_analysis.h"
 
@@ -43,7 +44,8 @@ QVariant PoleTableModel::data(const QModelIndex& index, int role) const {
   switch (index.column()) {
     case kRe: return QString::number(s.real(), 'g', 6);
     case kIm: return QString::number(s.imag(), 'g', 6);
-    case kZeta: return QString::number(mode.zeta, 'f', 4);
+    // zeta is undefined (NaN) for a pole at s = 0 exactly: an empty cell, as in `flexdyn-cli eig`.
+    case kZeta: return std::isnan(mode.zeta) ? QString() : QString::number(mode.zeta, 'f', 4);
     case kWn: return QString::number(mode.wn_rad_s, 'g', 6);
     default: return QVariant();
   }

@@ -57,10 +57,12 @@ SceneActors::~SceneActors() {
 void SceneActors::Clear() {
   for (const auto& b : bodies_) b->RemoveFrom(renderer_);
   for (const auto& w : wheels_) w->RemoveFrom(renderer_);
+  for (const auto& e : force_elements_) e->RemoveFrom(renderer_);
   for (auto* list : {&hinge_p_, &hinge_q_, &sensors_})
     for (const auto& a : *list) renderer_->RemoveActor(a);
   bodies_.clear();
   wheels_.clear();
+  force_elements_.clear();
   hinge_p_.clear();
   hinge_q_.clear();
   sensors_.clear();
@@ -80,6 +82,10 @@ void SceneActors::Build(const SceneLayout& layout) {
   for (const WheelLayout& w : layout.wheels) {
     wheels_.push_back(std::make_unique<WheelActors>(w, wheel_radius));
     wheels_.back()->AddTo(renderer_);
+  }
+  for (const ForceElementLayout& e : layout.force_elements) {
+    force_elements_.push_back(std::make_unique<ForceElementActors>(e));
+    force_elements_.back()->AddTo(renderer_);
   }
   auto add_triads = [this](std::vector<vtkSmartPointer<vtkActor>>* list, size_t n) {
     for (size_t i = 0; i < n; ++i) {
@@ -137,6 +143,10 @@ void SceneActors::ShowPose(const dynamics::SystemPose& pose, const SceneOptions&
     wheels_[w]->SetPose(pose, static_cast<int>(w), options.frame_dt_s);
     wheels_[w]->SetVisible(options.wheels);
   }
+  for (size_t i = 0; i < force_elements_.size() && i < pose.force_elements.size(); ++i) {
+    force_elements_[i]->SetPose(pose.force_elements[i], L);
+    force_elements_[i]->SetVisible(options.force_elements);
+  }
   PlaceTriad(inertial_axes_, dynamics::FramePose{}, 0.3 * L, options.inertial_axes);
   PlaceTriad(lvlh_, pose.lvlh, 0.25 * L, options.lvlh && pose.has_orbit);
 
@@ -151,7 +161,7 @@ void SceneActors::ShowPose(const dynamics::SystemPose& pose, const SceneOptions&
   } else {
     cone_->SetVisible(false);
   }
-  UpdateText(pose);
+  UpdateText(pose, options);
 }
 
 void SceneActors::ShowFeNodes(int b, const Eigen::MatrixXd& nodes_B, double scale) {
@@ -163,13 +173,22 @@ void SceneActors::SetStatusText(const std::string& text) {
   text_->SetInput((pose_text_ + (status_text_.empty() ? "" : "\n" + status_text_)).c_str());
 }
 
-void SceneActors::UpdateText(const dynamics::SystemPose& pose) {
+void SceneActors::UpdateText(const dynamics::SystemPose& pose, const SceneOptions& options) {
   char line[160];
   std::snprintf(line, sizeof line, "t = %.3f s   |H| = %.4g N m s", pose.t, pose.H_N.norm());
   pose_text_ = line;
   if (cone_->cone_actor()->GetVisibility()) {
     std::snprintf(line, sizeof line, "   nutation %.2f deg", cone_->half_angle_rad() * 180.0 / M_PI);
     pose_text_ += line;
+  }
+  // A line per spring (the first few): its length and tension from the core.
+  constexpr size_t kMaxSpringNotes = 4;
+  for (size_t i = 0, shown = 0; options.force_elements && i < force_elements_.size() &&
+                                i < pose.force_elements.size() && shown < kMaxSpringNotes; ++i) {
+    const std::string note = force_elements_[i]->Note(pose.force_elements[i]);
+    if (note.empty()) continue;
+    pose_text_ += "\n" + note;
+    ++shown;
   }
   for (size_t w = 0; w < wheels_.size(); ++w) {
     const std::string note = wheels_[w]->Note(pose, static_cast<int>(w));

@@ -1,6 +1,6 @@
 #pragma once
 // Every actor of the 3-D view and how a SystemPose maps onto them: bodies (shapes and FE
-// meshes), hinge and sensor triads, wheels, inertial axes, the LVLH triad, the angular momentum
+// meshes), hinge and sensor triads, wheels, force elements (springs, tethers, bushings), inertial axes, the LVLH triad, the angular momentum
 // arrow with the nutation cone, and a text line (time, |H|, wheel notes). VTK only, no Qt.
 
 #include <Eigen/Core>
@@ -13,6 +13,7 @@
 
 #include "core/dynamics/system_pose.h"
 #include "widgets/view3d/body_actors.h"
+#include "widgets/view3d/force_element_actors.h"
 #include "widgets/view3d/frame_actors.h"
 #include "widgets/view3d/scene_layout.h"
 #include "widgets/view3d/wheel_actors.h"
@@ -31,6 +32,7 @@ struct SceneOptions {
   bool inertial_axes = true;
   bool lvlh = true;            ///< LVLH triad (models with an orbit)
   bool wheels = true;
+  bool force_elements = true;  ///< springs, tethers and bushings (with a text line per spring)
   int nutation_body = -1;      ///< body whose axis nutation_axis (0, 1, 2) sweeps a cone about H
   int nutation_axis = 2;
 };
@@ -55,6 +57,8 @@ class SceneActors {
   const BodyActors& body(int b) const { return *bodies_.at(b); }
   int num_wheels() const { return static_cast<int>(wheels_.size()); }
   const WheelActors& wheel(int w) const { return *wheels_.at(w); }
+  int num_force_elements() const { return static_cast<int>(force_elements_.size()); }
+  const ForceElementActors& force_element(int i) const { return *force_elements_.at(i); }
   vtkActor* momentum_arrow() const { return h_arrow_; }
   const NutationCone& nutation_cone() const { return *cone_; }
   vtkTextActor* text_actor() const { return text_; }
@@ -66,12 +70,13 @@ class SceneActors {
   void Clear();
   void UpdateSceneSize();
   void PlaceTriad(vtkActor* triad, const dynamics::FramePose& X_NF, double length_m, bool visible);
-  void UpdateText(const dynamics::SystemPose& pose);
+  void UpdateText(const dynamics::SystemPose& pose, const SceneOptions& options);
 
   vtkRenderer* renderer_;
   SceneLayout layout_;
   std::vector<std::unique_ptr<BodyActors>> bodies_;
   std::vector<std::unique_ptr<WheelActors>> wheels_;
+  std::vector<std::unique_ptr<ForceElementActors>> force_elements_;
   std::vector<vtkSmartPointer<vtkActor>> hinge_p_, hinge_q_, sensors_;
   vtkSmartPointer<vtkActor> inertial_axes_, lvlh_, h_arrow_;
   std::unique_ptr<NutationCone> cone_;

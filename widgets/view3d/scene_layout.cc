@@ -84,6 +84,8 @@ SceneLayout MakeSceneLayout(const Model& model, const ModelSpec& spec) {
   SceneLayout scene;
   for (int b = 0; b < model.num_bodies(); ++b) scene.bodies.push_back(MakeBodyLayout(model, spec, b));
   for (const MomentumWheel& w : model.wheels()) scene.wheels.push_back({w.name, w.sensor, w.axis_S.normalized()});
+  for (const ForceElement& e : model.force_elements())
+    scene.force_elements.push_back({e.name, e.type == ForceElementSpec::Type::kBushing, e.tension_only});
   for (const Hinge& h : model.hinges()) scene.hinge_names.push_back(h.name);
   for (const Sensor& s : model.sensors()) scene.sensor_names.push_back(s.name);
   scene.has_orbit = model.environment().central_body;

@@ -1,7 +1,8 @@
 #pragma once
 // What the 3-D view draws, gathered once from a compiled Model and its ModelSpec: per body its
 // shapes (docs/model-format.md "geometry"), its undeformed FE nodes with beam elements and shell
-// triangles, and a default shape for bodies without geometry; the wheels, hinges and sensors.
+// triangles, and a default shape for bodies without geometry; the wheels, force elements, hinges
+// and sensors.
 // The view builds its actors from this and never looks at the Model again (a benchmark or a
 // test can build a layout by hand, e.g. a 5000-node plate whose mass matrix would not fit).
 
@@ -38,9 +39,16 @@ struct WheelLayout {
   Eigen::Vector3d axis_S = Eigen::Vector3d::UnitZ();  ///< unit spin axis along S
 };
 
+struct ForceElementLayout {
+  std::string name;
+  bool bushing = false;       ///< a six-axis bushing (else a point-to-point spring-damper)
+  bool tension_only = false;  ///< a tether: drawn as a line, dashed when slack
+};
+
 struct SceneLayout {
   std::vector<BodyLayout> bodies;  ///< Model::bodies() order
   std::vector<WheelLayout> wheels;
+  std::vector<ForceElementLayout> force_elements;  ///< Model::force_elements() order
   std::vector<std::string> hinge_names, sensor_names;
   bool has_orbit = false;
 };

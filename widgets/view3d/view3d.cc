@@ -108,6 +108,11 @@ void View3d::setMomentumVisible(bool visible) {
   reshowPose();
 }
 
+void View3d::setForceElementsVisible(bool visible) {
+  options_.force_elements = visible;
+  reshowPose();
+}
+
 void View3d::setNutationBody(int body, int axis) {
   options_.nutation_body = body;
   options_.nutation_axis = axis;

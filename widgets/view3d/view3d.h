@@ -45,6 +45,8 @@ class View3d : public QWidget {
   void setHingeFramesVisible(bool visible);
   void setSensorFramesVisible(bool visible);
   void setMomentumVisible(bool visible);
+  /// Springs, tethers and bushings (force_elements:) and their text lines.
+  void setForceElementsVisible(bool visible);
   /// Body whose axis (0, 1, 2 = x, y, z of B) sweeps the nutation cone about H; -1: none.
   void setNutationBody(int body, int axis = 2);
   /// Simulated seconds between displayed frames (0 = still): for the wheel markers.

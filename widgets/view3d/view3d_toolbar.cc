@@ -53,6 +53,11 @@ View3dToolBar::View3dToolBar(View3d* view, QWidget* parent) : QToolBar(parent), 
   sensors->setCheckable(true);
   sensors->setToolTip(tr("Sensor triads"));
   connect(sensors, &QAction::toggled, view_, &View3d::setSensorFramesVisible);
+  QAction* forces = addAction(tr("Forces"));
+  forces->setCheckable(true);
+  forces->setChecked(view_->options().force_elements);
+  forces->setToolTip(tr("Force elements: springs (coils), tethers (dashed when slack), bushings"));
+  connect(forces, &QAction::toggled, view_, &View3d::setForceElementsVisible);
   QAction* momentum = addAction(tr("H"));
   momentum->setCheckable(true);
   momentum->setChecked(view_->options().momentum);

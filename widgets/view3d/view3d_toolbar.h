@@ -1,6 +1,6 @@
 #pragma once
 // The 3-D view's toolbar: camera presets and reset, follow-a-body, FE exaggeration, hinge and
-// sensor frames, the H arrow with a body's nutation cone, screenshot and frame export. Camera
+// sensor frames, force elements, the H arrow with a body's nutation cone, screenshot and frame export. Camera
 // and display choices go straight to the View3d; screenshot/export are signals for the panel.
 
 #include <QToolBar>

@@ -630,5 +630,57 @@ TEST(MultibodyKinematicsTest, DependentSpeedsCloseTheFourBarLoop) {
   }
 }
 
+// Position-level closure (CloseLoopPositions): from dependent angles off the loop, Newton on
+// the dependent positions alone. Reference: the planar loop equation of the four-bar solved by
+// hand (two circles) for the coupler's tip at the crank angle held.
+TEST(MultibodyKinematicsTest, CloseLoopPositionsHoldsTheCrankAndClosesTheFourBar) {
+  Diagnostics diags;
+  const std::shared_ptr<const Model> model =
+      Compile(io::ReadModelFile(test::SourcePath("samples/four_bar.yaml"), &diags), CompileOptions{},
+              &diags);
+  ASSERT_TRUE(model) << diags.FormatAll();
+  const auto& names = model->position_names();
+  auto position = [&](const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    return static_cast<int>(it - names.begin());
+  };
+  const int crank = position("hinge.crank_pivot.theta3");
+  const int coupler = position("hinge.crank_coupler.theta3");
+  const int rocker = position("hinge.coupler_rocker.theta3");
+  Workspace ws(*model);
+  Eigen::VectorXd q = model->initial_state().head(model->num_positions());
+  for (const double phi : {1.8, 2.5, 3.3, 4.0, 4.8, 5.5}) {
+    // From the closed pose of the crank angle before (the assembly branch kept), the crank
+    // turned and the dependent angles pushed off the loop.
+    q(crank) = phi;
+    q(coupler) += 0.02;
+    q(rocker) -= 0.03;
+    UpdatePositions(*model, 0.0, q, &ws);
+    const double left = CloseLoopPositions(*model, 0.0, q, &ws);
+    ASSERT_TRUE(ws.loops_closed) << "phi " << phi;
+    EXPECT_LT(left, 1e-14);
+    EXPECT_EQ(ws.q_closed(crank), phi);  // the independent position is held exactly
+    // Hand solution: the coupler's tip R lies on |R - C| = b and |R - D| = c.
+    const double a = 1.0, b = 3.0, c = 2.0, d = 3.0;
+    const Eigen::Vector2d C(a * std::cos(phi), a * std::sin(phi)), D(d, 0.0);
+    const double L = (D - C).norm();
+    const double x = (L * L + b * b - c * c) / (2.0 * L);
+    const Eigen::Vector2d e = (D - C) / L, n(-e(1), e(0));
+    const Eigen::Vector2d R1 = C + x * e + std::sqrt(b * b - x * x) * n;
+    const Eigen::Vector2d R2 = C + x * e - std::sqrt(b * b - x * x) * n;
+    const double gamma = ws.q_closed(crank) + ws.q_closed(coupler);
+    const Eigen::Vector2d R = C + b * Eigen::Vector2d(std::cos(gamma), std::sin(gamma));
+    EXPECT_LT(std::min((R - R1).norm(), (R - R2).norm()), 1e-13) << "phi " << phi;
+    const double psi = gamma + ws.q_closed(rocker);
+    EXPECT_LT((D + c * Eigen::Vector2d(std::cos(psi), std::sin(psi)) - R).norm(), 1e-13);
+    // The workspace holds the closed pose: the rocker body's frame is at psi.
+    const Matrix3d& R_N_rocker = ws.bodies[2].R_NB;
+    EXPECT_NEAR(std::remainder(std::atan2(R_N_rocker(1, 0), R_N_rocker(0, 0)) - psi, 2 * M_PI),
+                0.0, 1e-13);
+    q = ws.q_closed;
+  }
+}
+
 }  // namespace
 }  // namespace flexdyn::dynamics

@@ -64,6 +64,77 @@ TEST(SystemPoseTest, RevoluteArmMatchesClosedForm) {
   EXPECT_TRUE(pose.H_N.isApprox(H, 1e-12)) << pose.H_N.transpose() << " vs " << H.transpose();
 }
 
+// The arm with a spring-damper and a (slack) tether from the ground point G = (0, 1, 0) to the
+// arm's point T at (-0.5, 0.1, 0) along the arm, and a bushing at the pivot between a ground
+// triad turned 30 deg about z and the arm's q point.
+constexpr char kArmForceElements[] = R"(
+force_elements:
+  - name: strut
+    type: spring
+    from: {body: inertial, position: [0, 1, 0]}
+    to: {body: arm, position: [-0.5, 0.1, 0]}
+    stiffness: 100 N/m
+    damping: 2 N s/m
+    free_length: 0.5 m
+    preload: 3 N
+  - name: tether
+    type: spring
+    from: {body: inertial, position: [0, 1, 0]}
+    to: {body: arm, position: [-0.5, 0.1, 0]}
+    stiffness: 100 N/m
+    free_length: 10 m
+    tension_only: true
+  - name: mount
+    type: bushing
+    from: {body: inertial, position: [1, 0, 0], orientation: {sequence: "123", angles: [0, 0, 30 deg]}}
+    to: {body: arm, position: [0.5, 0, 0]}
+    stiffness: [1, 1, 1, 10, 10, 10]
+)";
+
+TEST(SystemPoseTest, ForceElementPointsLengthAndTensionMatchClosedForm) {
+  Diagnostics diags;
+  const auto model = test::CompileModelText(std::string(kArm) + kArmForceElements, &diags);
+  ASSERT_TRUE(model) << diags.FormatAll();
+  ASSERT_EQ(model->force_elements().size(), 3u);
+  PoseEvaluator poses(model);
+  Eigen::VectorXd y = model->initial_state();
+  const double theta = 1.1, w = 2.0;
+  y(0) = theta;
+  y(1) = w;
+  const SystemPose& pose = poses.Evaluate(0.0, y);
+  ASSERT_EQ(pose.force_elements.size(), 3u);
+  // T = Bo + R (-0.5, 0.1, 0) with Bo = (1, 0, 0) - R (0.5, 0, 0): T = (1, 0, 0) + R (-1, 0.1, 0).
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d p_G(0, 1, 0);
+  const Eigen::Vector3d p_T = Eigen::Vector3d(1, 0, 0) + R * Eigen::Vector3d(-1, 0.1, 0);
+  const double l = (p_T - p_G).norm();
+  // T turns about the pivot: v_T = w z x (T - pivot); l_dot = u . v_T.
+  const Eigen::Vector3d v_T = Eigen::Vector3d(0, 0, w).cross(p_T - Eigen::Vector3d(1, 0, 0));
+  const double l_dot = (p_T - p_G).normalized().dot(v_T);
+  const ForceElementPose& strut = pose.force_elements[0];
+  EXPECT_TRUE(strut.from.p_NF_N.isApprox(p_G, 1e-14));
+  EXPECT_LT((strut.to.p_NF_N - p_T).norm(), 1e-14);
+  EXPECT_NEAR(strut.length, l, 1e-14);
+  EXPECT_NEAR(strut.tension, 3.0 + 100.0 * (l - 0.5) + 2.0 * l_dot, 1e-12);
+  EXPECT_FALSE(strut.slack);
+  // The same points with a 10 m free length and tension_only: slack, no tension.
+  const ForceElementPose& tether = pose.force_elements[1];
+  EXPECT_NEAR(tether.length, l, 1e-14);
+  EXPECT_EQ(tether.tension, 0.0);
+  EXPECT_TRUE(tether.slack);
+  // The bushing's triads: the ground triad R_z(30 deg) and the arm's q triad R_z(theta), both at
+  // the pivot.
+  const ForceElementPose& mount = pose.force_elements[2];
+  const Eigen::Matrix3d R_NA = Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  EXPECT_TRUE(mount.from.R_NF.isApprox(R_NA, 1e-14));
+  EXPECT_TRUE(mount.to.R_NF.isApprox(R, 1e-14));
+  EXPECT_LT((mount.from.p_NF_N - Eigen::Vector3d(1, 0, 0)).norm(), 1e-14);
+  EXPECT_LT((mount.to.p_NF_N - Eigen::Vector3d(1, 0, 0)).norm(), 1e-14);
+  EXPECT_NEAR(mount.length, 0.0, 1e-14);
+  EXPECT_EQ(mount.tension, 0.0);
+  EXPECT_FALSE(mount.slack);
+}
+
 TEST(SystemPoseTest, WrongStateSizeIsRejected) {
   Diagnostics diags;
   const auto model = test::CompileModelText(kArm, &diags);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -333,6 +334,58 @@ TEST(SpecFields, HingeTypesMatchTheFileShorthand) {
   EXPECT_EQ(HingeTypeName(h), "revolute 1");
   h.sequence = kinematics::EulerSequence::k121;
   EXPECT_FALSE(SetHingeType(&h, "revolute 3"));  // 121 has no rotation about z
+}
+
+// initial_attitude / initial_rates of a quaternion hinge (docs/model-format.md "Initial
+// attitude"): typed text is checked as the reader checks the file (same message for a non-unit
+// quaternion), set values replace the theta values and reach the file, the converted R_PQ and
+// angles follow, and the fields apply only to hinges with three free rotations.
+TEST(SpecFields, InitialAttitudeOfAQuaternionHinge) {
+  const ModelSpec base = Sample("rigid_tumbler.yaml");  // theta rates 0.05, 0.6, 0.02 at zero attitude
+  const FieldDescriptor* q = FindField(SpecSection::kHinge, "initial_attitude");
+  const FieldDescriptor* rates = FindField(SpecSection::kHinge, "initial_rates");
+  const FieldDescriptor* angles = FindField(SpecSection::kHinge, "initial_attitude.angles");
+  ASSERT_TRUE(q && rates && angles);
+  EXPECT_TRUE(q->applies(base, 0));
+  EXPECT_EQ(std::get<std::string>(q->get(base, 0)), "");
+  EXPECT_EQ(std::get<Eigen::Vector3d>(rates->get(base, 0)), Eigen::Vector3d(0.05, 0.6, 0.02));
+  FieldValue v;
+  std::string error, hint;
+  EXPECT_FALSE(ParseItemFieldText(*q, &base, 0, "[1, 1, 0, 0]", &v, &error, &hint));
+  ModelSpec bad = base;
+  bad.hinges[0].initial_quaternion = Eigen::Vector4d(1, 1, 0, 0);
+  Diagnostics reader;
+  ReadModelText(FormatModelText(bad), "mem.yaml", &reader);
+  ASSERT_TRUE(reader.has_errors());
+  EXPECT_EQ(error, reader.items().front().message);
+  EXPECT_EQ(hint, reader.items().front().hint);
+  EXPECT_FALSE(ParseItemFieldText(*q, &base, 0, "[1, 0, 0]", &v, &error, &hint));
+  const double c = std::cos(M_PI / 12), s = std::sin(M_PI / 12);  // 30 deg about x
+  char text[96];
+  std::snprintf(text, sizeof text, "[%.17g, %.17g, 0, 0]", c, s);
+  ASSERT_TRUE(ParseItemFieldText(*q, &base, 0, text, &v, &error, &hint)) << error;
+  ModelSpec spec = base;
+  q->set(&spec, 0, v);
+  rates->set(&spec, 0, Eigen::Vector3d(0.1, 0.2, -0.3));
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(spec.hinges[0].coordinates[k].initial, 0.0);
+    EXPECT_EQ(spec.hinges[0].coordinates[k].rate, 0.0);
+  }
+  EXPECT_NEAR(std::get<Eigen::Vector3d>(angles->get(spec, 0))[0], M_PI / 6, 1e-12);
+  Diagnostics d;
+  const ModelSpec back = ReadModelText(FormatModelText(spec), "mem.yaml", &d);
+  ASSERT_FALSE(d.has_errors()) << d.FormatAll();
+  EXPECT_EQ(q->get(back, 0), q->get(spec, 0));
+  EXPECT_EQ(*back.hinges[0].initial_rates_Q, Eigen::Vector3d(0.1, 0.2, -0.3));
+  // Cleared: the same attitude as Euler angles of the hinge's sequence.
+  q->set(&spec, 0, std::string());
+  EXPECT_FALSE(spec.hinges[0].initial_quaternion);
+  EXPECT_NEAR(spec.hinges[0].coordinates[0].initial, M_PI / 6, 1e-12);
+  // A revolute hinge has none of these fields.
+  ModelSpec revolute = base;
+  ASSERT_TRUE(SetHingeType(&revolute.hinges[0], "revolute 3"));
+  EXPECT_FALSE(q->applies(revolute, 0));
+  EXPECT_FALSE(rates->applies(revolute, 0));
 }
 
 TEST(SpecFields, DiagnosticPathsResolve) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 
 #include "unit/linear/linear_test_util.h"
 
@@ -110,6 +111,16 @@ TEST(RootLocus, GainAtPoint) {
   EXPECT_NEAR(p.zeta, 1.0 / std::sqrt(5.0), 1e-15);
   const LocusPoint off = CalcGainAtPoint(sys, cd(-0.5, 2.0));
   EXPECT_GT(off.angle_error_deg, 1.0);
+}
+
+TEST(RootLocus, GainAtTheOriginHasUndefinedDamping) {
+  // zeta = -Re(s)/|s| has no value at s = 0 exactly: NaN (as MakeMode for an eigenvalue at 0),
+  // not -1; a point just off the origin still gets its finite zeta.
+  const StateSpace sys = IntegratorLag();
+  const LocusPoint p = CalcGainAtPoint(sys, cd(0.0, 0.0));
+  EXPECT_EQ(p.wn_rad_s, 0.0);
+  EXPECT_TRUE(std::isnan(p.zeta)) << p.zeta;
+  EXPECT_NEAR(CalcGainAtPoint(sys, cd(-1e-3, 0.0)).zeta, 1.0, 1e-15);
 }
 
 TEST(RootLocus, FeedthroughIsHandled) {

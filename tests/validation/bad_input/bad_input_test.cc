@@ -95,18 +95,23 @@ std::shared_ptr<const Model> CompileText(const std::string& text, const std::str
 // ---------------------------------------------------------------------------------------------
 // A very stiff spring
 
-TEST(BadInputRunTest, StiffSpringUnderAdamsStopsEarlyAndSuggestsBdf) {
+TEST(BadInputRunTest, StiffSpringUnderAdamsIsRefusedAtTheStartAndSuggestsBdf) {
+  // The stiffness check before the first step (core/integration/stiffness_estimate.h): the
+  // Jacobian's fastest eigenvalue, ~1e12 1/s (the spring's pair +-i sqrt(1e23 / I_eff)), keeps
+  // Adams' steps below ~1e-11 s: > 1e9 steps to the first output at 0.01 s, over the 1e7 limit.
   io::ResultsTable table;
   const CliRun run =
       SimulateBounded(DataPath("stiff_spring_1e23.yaml"), "bad_input_stiff_adams", "", &table);
   EXPECT_EQ(run.status, 1) << run.output;
   EXPECT_LT(run.seconds, kWallLimitSeconds / 2) << run.output;
-  EXPECT_NE(run.output.find("flexdyn-cli: error: the integration is too slow at t = "),
+  EXPECT_NE(run.output.find("flexdyn-cli: error: the model is too stiff for the Adams method: at "
+                            "t = 0 s the state Jacobian has an eigenvalue of magnitude about 1e+12 1/s"),
             std::string::npos)
       << run.output;
-  EXPECT_NE(run.output.find("reaching the next output time 0.01 s would take about"),
+  EXPECT_NE(run.output.find("reaching the next output time 0.01 s would take more than"),
             std::string::npos)
       << run.output;
+  EXPECT_NE(run.output.find("(0 steps, 0 evaluations)"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("try the BDF method (--method bdf"), std::string::npos) << run.output;
   // Stopped inside the first output interval: the initial row is kept, and it is finite.
   EXPECT_EQ(table.num_rows(), 1);
@@ -134,8 +139,9 @@ TEST(BadInputRunTest, StiffSpringStopsAfterFewStepsThroughTheApi) {
   TimeHistory history;
   const RunResult result = Simulate(model, options, &history);
   EXPECT_EQ(result.status, RunStatus::kFailed);
-  // The guard looks every 1000 steps and believes a projection after 20 looks in a row.
-  EXPECT_LE(result.num_steps, 25000) << result.message;
+  // Refused by the stiffness check before the first step (before it: the progress guard, which
+  // looks every 1000 steps and believes a projection after 20 looks in a row, at <= 25000).
+  EXPECT_EQ(result.num_steps, 0) << result.message;
   EXPECT_LT(result.t_reached, 1e-6) << result.message;
   EXPECT_EQ(history.num_rows(), 1);
 }

@@ -67,6 +67,45 @@ TEST(FourBar, RedundantLoopRunsAndFollowsPlanarEnergyRelation) {
   EXPECT_LT(MaxRelativeDrift(energy), 1e-6);
 }
 
+// Loops closed at position level in every evaluation (CloseLoopPositions, docs/theory.md 5.2):
+// the outputs lie on the loop to round-off, and the energy error left is the integrator's own
+// (it falls with the tolerance). Reference: the planar loop gap from the output angles by hand,
+// and T = const (no forces). Measured 2026-12-20, atol 1e-14, 10 s: drift 7.0e-7, 7.4e-9,
+// 9.8e-11 at rtol 1e-8, 1e-10, 1e-12.
+TEST(FourBar, LoopClosedAtPositionLevelAndEnergyErrorFallsWithTolerance) {
+  double drift[3];
+  const char* rtol[3] = {"1e-8", "1e-10", "1e-12"};
+  for (int k = 0; k < 3; ++k) {
+    const io::ResultsTable r = SimulateSample(
+        "samples/four_bar.yaml", std::string("four_bar_rtol") + rtol[k],
+        std::string("--t-end 10 --atol 1e-14 --rtol ") + rtol[k]);
+    ASSERT_GT(r.num_rows(), 400);
+    const auto& phi = r.column("hinge.crank_pivot.theta3");
+    const auto& rel2 = r.column("hinge.crank_coupler.theta3");
+    const auto& rel3 = r.column("hinge.coupler_rocker.theta3");
+    const auto& closure = r.column("closure_error");
+    double worst_gap = 0.0, worst_closure = 0.0;
+    for (int i = 0; i < r.num_rows(); ++i) {
+      const double gamma = phi[i] + rel2[i], psi = gamma + rel3[i];
+      const Eigen::Vector2d R = Eigen::Vector2d(std::cos(phi[i]), std::sin(phi[i])) +
+                                3.0 * Eigen::Vector2d(std::cos(gamma), std::sin(gamma));
+      const Eigen::Vector2d R2 = Eigen::Vector2d(3.0, 0.0) + 2.0 * Eigen::Vector2d(std::cos(psi), std::sin(psi));
+      worst_gap = std::max(worst_gap, (R - R2).norm());
+      worst_closure = std::max(worst_closure, closure[i]);
+    }
+    drift[k] = MaxRelativeDrift(r.column("energy"));
+    std::printf("four-bar rtol %s: planar loop gap %.2e m, closure_error %.2e, energy drift %.2e\n",
+                rtol[k], worst_gap, worst_closure, drift[k]);
+    EXPECT_LT(worst_gap, 1e-13) << rtol[k];  // on the loop whatever the tolerance
+    EXPECT_LT(worst_closure, 1e-13) << rtol[k];
+  }
+  EXPECT_LT(drift[1], 2e-8);
+  EXPECT_LT(drift[2], 1e-9);
+  // Proportional to the tolerance (measured ratios 95 and 76 per factor 100).
+  EXPECT_GT(drift[0] / drift[1], 30.0);
+  EXPECT_GT(drift[1] / drift[2], 30.0);
+}
+
 TEST(FourBar, ValidateWarnsAboutRedundancyAndReplacedRates) {
   std::string output;
   EXPECT_EQ(RunCli("validate " + SourcePath("samples/four_bar.yaml"), &output), 0);

@@ -103,29 +103,6 @@ std::string VectorText(const Eigen::VectorXd& v) {
   return s.str();
 }
 
-struct EigRow {
-  double re, im, wn, zeta;
-};
-
-// `flexdyn-cli eig MODEL`: the oscillatory roots (im > 0), ascending in wn.
-std::vector<EigRow> RunEig(const std::string& model) {
-  std::string out;
-  EXPECT_EQ(RunCli("eig " + model, &out), 0) << out;
-  std::vector<EigRow> rows;
-  std::istringstream in(out);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || !(std::isdigit(static_cast<unsigned char>(line[0])) || line[0] == '-')) continue;
-    std::vector<double> v;
-    std::stringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) v.push_back(std::strtod(cell.c_str(), nullptr));
-    if (v.size() >= 5 && v[1] > 0) rows.push_back({v[0], v[1], v[2], v[4]});  // 6th: tau_s
-  }
-  std::sort(rows.begin(), rows.end(), [](const EigRow& a, const EigRow& b) { return a.wn < b.wn; });
-  return rows;
-}
-
 // k-th root of cos b cosh b = -1 (clamped-free Euler-Bernoulli beta_k L), by Newton on the
 // well-scaled form cos b + 1/cosh b = 0.
 double ClampedFreeBeta(int k) {
@@ -195,7 +172,7 @@ TEST(ClampedPinnedBeam, EigConvergesToClosedFormWithModeCount) {
     }
     const std::string model = ScratchPath("clamped_pinned_beam_eig_" + std::to_string(n) + ".yaml");
     std::ofstream(model) << ModelText(dir, n, "", 1.0);
-    const std::vector<EigRow> eig = RunEig(model);
+    const std::vector<EigRoot> eig = RunEigOscillatory(model);
     ASSERT_EQ(eig.size(), static_cast<size_t>(n - 1)) << "one constraint removes one mode";
     const Eigen::VectorXd w_modal = ConstrainedFrequencies(modes, w);
     double worst_modal = 0.0;
@@ -238,7 +215,7 @@ TEST(ClampedPinnedBeam, SampleOscillatesInFirstConstrainedMode) {
   const Eigen::VectorXd w = ReadSide(data, "frequencies.txt").col(0);
   Eigen::VectorXd mode1;
   const Eigen::VectorXd w_modal = ConstrainedFrequencies(modes, w, &mode1);
-  const std::vector<EigRow> eig = RunEig(sample);
+  const std::vector<EigRoot> eig = RunEigOscillatory(sample);
   ASSERT_GE(eig.size(), 1u);
   EXPECT_NEAR(eig[0].wn / w_modal(0), 1.0, 1e-7);
 
@@ -377,7 +354,7 @@ TEST(ClampedPinnedBeam, LightModalDampingOnlyDissipates) {
       "      initial: {xi: " + VectorText(mode1 * (0.01 / mid0)) + "}\n";
   const std::string model = ScratchPath("clamped_pinned_beam_damped.yaml");
   std::ofstream(model) << ModelText(data, n, flexible, 4.0);
-  const std::vector<EigRow> eig = RunEig(model);
+  const std::vector<EigRoot> eig = RunEigOscillatory(model);
   ASSERT_EQ(eig.size(), roots.size());
   double worst_root = 0.0;
   for (size_t k = 0; k < roots.size(); ++k)

@@ -57,5 +57,30 @@ TEST(PoseCommandTest, ResultsOfAnotherModelAreRefused) {
   EXPECT_NE(output.find("its columns are not the outputs of"), std::string::npos) << output;
 }
 
+// Force elements as the 3-D view draws them: both points, the length and the tension of a
+// spring, by hand (a mass 1.7 m out along x on a spring from the origin: T = P + k (l - l0)).
+TEST(PoseCommandTest, ForceElementPointsLengthAndTension) {
+  const std::string model = test::ScratchPath("pose_command_spring.yaml");
+  std::FILE* f = std::fopen(model.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("flexdyn_model: 1\nname: pose_spring\nbodies:\n  - {name: mass, mass: 2, inertia: "
+             "{xx: 1, yy: 1, zz: 1}}\nhinges:\n  - name: slide\n    p: {body: inertial}\n"
+             "    q: {body: mass}\n    type: free\n    coordinates: {x: {initial: 1.7}, y: "
+             "{initial: 0.4}}\nforce_elements:\n  - {name: strut, type: spring, from: {body: "
+             "inertial, position: [0, 0.4, 0]}, to: {body: mass, position: [0, 0, 0]}, "
+             "stiffness: 50, free_length: 1, preload: 2}\n",
+             f);
+  std::fclose(f);
+  std::string output;
+  ASSERT_EQ(test::RunCli("pose " + model, &output), 0) << output;
+  EXPECT_NE(output.find("force.a strut            p_N = [ 0.000000000000e+00  4.000000000000e-01  0.000000000000e+00] m"),
+            std::string::npos) << output;
+  EXPECT_NE(output.find("force.b strut            p_N = [ 1.700000000000e+00  4.000000000000e-01  0.000000000000e+00] m"),
+            std::string::npos) << output;
+  // l = 1.7 m, T = 2 + 50 (1.7 - 1) = 37 N.
+  EXPECT_NE(output.find("force   strut            length = 1.7 m  tension = 37 N\n"), std::string::npos)
+      << output;
+}
+
 }  // namespace
 }  // namespace flexdyn

@@ -104,6 +104,47 @@ TEST(CliLinear, RlocusCsvAndInfo) {
   EXPECT_NEAR(YAML::Load(out)["angle_error_deg"].as<double>(), 0.0, 1e-9);
 }
 
+TEST(CliLinear, RlocusPointAtTheOriginHasNoDampingRatio) {
+  // zeta is undefined at s = 0 exactly: "nan" (the JSON writer's NaN), not -1, which reads as
+  // "unstable"; eig leaves the same value empty in its CSV.
+  std::string out;
+  ASSERT_EQ(RunCli("rlocus --ss " + Data("flex_colloc_loop") + " --point 0 0", &out), 0) << out;
+  const YAML::Node j = YAML::Load(out);
+  EXPECT_EQ(j["wn_rad_s"].as<double>(), 0.0) << out;
+  EXPECT_EQ(j["zeta"].as<std::string>(), "nan") << out;
+  ASSERT_EQ(RunCli("rlocus --ss " + Data("flex_colloc_loop") + " --point -0.1 0", &out), 0) << out;
+  EXPECT_NEAR(YAML::Load(out)["zeta"].as<double>(), 1.0, 1e-15) << out;
+}
+
+TEST(CliLinear, AtTimeIsCheckedLikeTheOtherTimeOptions) {
+  // --at-time of every linear command: nan, inf, negative are errors naming the option, exit
+  // status 2, before anything runs (a negative value used to be taken for "not given").
+  const std::string model = SourcePath("samples/pendulum_chain.yaml");  // t_end 10 s
+  std::string out;
+  for (const char* command : {"eig", "linearize", "tf", "freqresp", "margins", "lsim", "rlocus"}) {
+    for (const char* bad : {"nan", "inf", "-inf", "=-1", "=-1e-300", "'-2 min'", "1e999"}) {
+      const std::string arg = bad[0] == '=' ? std::string("--at-time") + bad : std::string("--at-time ") + bad;
+      EXPECT_EQ(RunCli(std::string(command) + " " + model + " " + arg, &out), 2) << command << " " << arg << ": " << out;
+      EXPECT_NE(out.find("--at-time"), std::string::npos) << command << " " << arg << ": " << out;
+    }
+  }
+  ASSERT_EQ(RunCli("tf " + model + " --at-time=-1 --input 1 --output 1", &out), 2) << out;
+  EXPECT_NE(out.find("flexdyn-cli: error: --at-time: the value must not be negative, got -1"), std::string::npos)
+      << out;
+  // 0 is the initial state; units are read; within t_end there is no warning.
+  ASSERT_EQ(RunCli("eig " + model + " --at-time 0", &out), 0) << out;
+  std::string at_start;
+  ASSERT_EQ(RunCli("eig " + model, &at_start), 0) << at_start;
+  EXPECT_EQ(out, at_start);
+  ASSERT_EQ(RunCli("eig " + model + " --at-time '500 ms'", &out), 0) << out;
+  EXPECT_EQ(out.find("warning"), std::string::npos) << out;
+  // Past t_end the run continues to T (it ends at T whatever t_end is): a result and a warning.
+  std::string past;
+  ASSERT_EQ(RunCli("eig " + model + " --at-time 10.5", &past), 0) << past;
+  EXPECT_NE(past.find("warning: --at-time 10.5 s is past the model's t_end = 10 s"), std::string::npos) << past;
+  EXPECT_NE(past.find("re,im,wn_rad_s"), std::string::npos) << past;
+}
+
 TEST(CliLinear, LsimStepMatchesClosedForm) {
   // flex_colloc step in torque: angle = t^2/(2J) + pa ps (1 - e^(-zeta w t)(cos + ...))/w^2 ~;
   // checked at t = 0 and against the rigid-body part, which dominates at t = 2 s.

@@ -18,6 +18,7 @@
 #include <functional>
 
 #include "test_paths.h"
+#include "validation/model/clamped_beam_model.h"
 
 namespace flexdyn::test {
 namespace {
@@ -48,25 +49,8 @@ YAML::Node Inspect(const std::string& model, const std::string& name) {
 
 // make-beam with `modes` modes (lumped or consistent mass) and a model clamping it to N.
 std::string MakeBeamModel(const std::string& name, int modes, bool lumped = false) {
-  const std::string dir = ScratchPath(name);
-  std::string out;
-  char args[512];
-  std::snprintf(args, sizeof(args),
-                "make-beam --length %g --mass-per-length %g --EA 1e9 --EI-y %g --EI-z %g --GJ 1e4 --polar-inertia 1e-3 "
-                "--elements %d --modes %d --out-dir %s%s",
-                kL, kMu, kEIy, kEIz, kElements, modes, dir.c_str(), lumped ? " --lumped" : "");
-  EXPECT_EQ(RunCli(args, &out), 0) << out;
-  const std::string model = ScratchPath(name + ".yaml");
-  std::ofstream(model) << "flexdyn_model: 1\nname: " << name << "\nbodies:\n  - name: beam\n    flexible:\n"
-                       << "      modes: " << modes << "\n      finite_element:\n"
-                       << "        nodes: {file: " << dir << "/nodes.txt}\n"
-                       << "        mass_matrix: {file: " << dir << "/mass.txt}\n"
-                       << "        mode_shapes: {file: " << dir << "/modes.txt}\n"
-                       << "        dof_order: node\n        root_node: 0\n"
-                       << "      stiffness: {matrix: {file: " << dir << "/stiffness.txt}}\n"
-                       << "hinges:\n  - name: root\n    p: {body: inertial}\n    q: {body: beam, fe_node: 0}\n"
-                       << "    type: fixed\n";
-  return model;
+  return WriteClampedBeamModel(name, {kL, kMu, kEIy, kEIz, kElements, modes, lumped},
+                               std::to_string(modes));
 }
 
 TEST(Inspect, CantileverEffectiveModalMassesMatchEulerBernoulli) {

@@ -1,9 +1,9 @@
 # samples/pendulum_chain.yaml with a 1e23 N m/rad spring on hinge h2 (line 35): a motion at
 # sqrt(1e23 / 0.33) = 5.5e11 rad/s, excited by the -0.03 rad start. Adams needs steps of ~5e-14 s
 # (BDF ~2e-14 s), 2e11 of them per 0.01 s output: the run did not end in any reasonable time; now
-# the simulator stops it after ~2e4 steps with a message (Adams: try --method bdf).
+# the simulator stops it after ~2e4 steps with a message (BDF), or refuses it before the first
+# step from the Jacobian's fastest eigenvalue, ~1e12 1/s (Adams: try --method bdf).
 # tests/validation/bad_input/bad_input_test.cc
-#
 #
 #
 flexdyn_model: 1
