@@ -6,7 +6,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/linear_common.h"
-#include "app/cli/option_values.h"
+#include "app/linear_source/option_values.h"
 #include "core/linear/frequency_response.h"
 
 namespace flexdyn::cli {

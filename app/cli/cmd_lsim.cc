@@ -9,7 +9,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/linear_common.h"
-#include "app/cli/option_values.h"
+#include "app/linear_source/option_values.h"
 #include "core/integration/simulator.h"
 #include "core/linear/time_response.h"
 #include "core/linear/transfer_function.h"

@@ -8,7 +8,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/model_loading.h"
-#include "app/cli/option_values.h"
+#include "app/linear_source/option_values.h"
 #include "core/dynamics/system_pose.h"
 #include "core/integration/simulator.h"
 #include "core/io/model_file.h"

@@ -7,7 +7,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/linear_common.h"
-#include "app/cli/option_values.h"
+#include "app/linear_source/option_values.h"
 #include "core/io/atomic_file.h"
 #include "core/io/state_space_file.h"
 #include "core/linear/root_locus.h"

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "app/cli/option_values.h"
+#include "app/linear_source/option_values.h"
 #include "core/io/atomic_file.h"
 #include "core/io/state_space_file.h"
 
@@ -15,11 +15,7 @@ using flexdyn::io::JsonNumber;
 using flexdyn::io::JsonString;
 
 void AddSourceOptions(CLI::App* cmd, Common* c) {
-  linear_source::AddModelSourceOptions(cmd, c);
-  // --at-time reads like the model file's times ('2 min'; nan, inf, overflow are errors) and must
-  // be >= 0 (0 = the initial state): a bad value is an error naming it, exit status 2. A time past
-  // the model's t_end is legal (the run to it continues past t_end, with a warning: linear_source).
-  cmd->get_option("--at-time")->transform(QuantityValue(io::kTime, NotNegative("the initial state")));
+  linear_source::AddModelSourceOptions(cmd, c);  // --at-time checked there (option_values.h)
   cmd->add_option("--out", c->out_file, "output file (default: standard output)");
   linear_source::AddLinearizationOptions(cmd, c);
 }

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "app/linear_source/option_values.h"
 #include "core/io/model_file.h"
 #include "core/io/state_file.h"
 #include "core/io/state_space_file.h"
@@ -140,9 +141,13 @@ lin::StateSpace SelectSiso(const LinearSourceOptions& c, const lin::StateSpace& 
 
 void AddModelSourceOptions(CLI::App* cmd, LinearSourceOptions* c) {
   cmd->add_option("MODEL", c->model, "FlexDyn model file (linearized at the operating point)");
+  // Read like the model file's times ('2 min'; nan, inf, overflow are errors), >= 0: a bad value
+  // is an error naming the option (exit status 2). A time past the model's t_end is legal (the
+  // run to it continues past t_end, with a warning: MakeRequest).
   cmd->add_option("--at-time", c->at_time_s,
                   "MODEL: linearize at this time of a nonlinear run, s, >= 0 (0 = the initial state; past "
-                  "the model's t_end the run continues, with a warning)");
+                  "the model's t_end the run continues, with a warning)")
+      ->transform(cli::QuantityValue(io::kTime, cli::NotNegative("the initial state")));
   cmd->add_option("--state", c->state_file, "MODEL: linearize at the state in this file");
   cmd->add_flag("--equilibrium", c->equilibrium, "MODEL: linearize at a steady state found by the program");
   cmd->add_option("--ss", c->ss_prefix, "state-space text files PREFIX_A.txt .. PREFIX_D.txt");

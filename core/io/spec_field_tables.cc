@@ -479,7 +479,10 @@ std::vector<FieldDescriptor> CoordinateFields(int k) {
   fields.push_back(actuator(angle ? "max_torque" : "max_force", angle ? "Max torque" : "Max force",
                             force_dim, &ActuatorSpec::max,
                             "the controller command hinge.<h>." + name + (angle ? ".torque" : ".force") +
-                                " is clamped to +-max; 0 = none"));
+                                " is clamped to +-max; 0 = none" +
+                                (angle ? " (three free rotations: w_x, w_y, w_z.torque along Q "
+                                         "for theta1, 2, 3)"
+                                       : "")));
   fields.push_back(actuator("slew_rate", "Slew rate", force_dim / kTime, &ActuatorSpec::slew_rate,
                             "rate limit of the applied torque/force (a first-order actuator state); "
                             "0 = none"));

@@ -158,11 +158,6 @@ void CompileActuators(const ModelSpec& spec, Model* model, Diagnostics* diags) {
                      "hinge '" + h.name + "' closes a loop: its free coordinates are not speeds of "
                      "the model, so they cannot carry an actuator",
                      "put the actuator on a tree hinge of the loop");
-      else if (h.quaternion && c < 3)
-        diags->Error(as.loc, field,
-                     "hinge '" + h.name + "' has three free rotations (quaternion attitude): its "
-                     "torques are hinge." + h.name + ".w_x.torque .. w_z.torque, without limits",
-                     "lock or prescribe one rotation to give a rotation actuator limits");
     }
   }
   auto add = [&](int speed, const std::string& command, const ActuatorSpec* as) {
@@ -193,8 +188,13 @@ void CompileActuators(const ModelSpec& spec, Model* model, Diagnostics* diags) {
     const Hinge& h = M.hinges_[k];
     int slot = h.u_offset;
     const std::string prefix = "hinge." + h.name + ".";
-    if (h.quaternion)
-      for (const char* w : {"w_x", "w_y", "w_z"}) add(slot++, prefix + w + ".torque", nullptr);
+    // Three free rotations: the motors act along Q's axes, theta1..3's actuator: specs limit
+    // the torques along x, y, z of Q (w_x.torque .. w_z.torque).
+    if (h.quaternion) {
+      int c = 0;
+      for (const char* w : {"w_x", "w_y", "w_z"})
+        add(slot++, prefix + w + ".torque", &spec.hinges[k].coordinates[c++].actuator);
+    }
     for (int c : h.free_coords) {
       if (h.quaternion && c < 3) continue;
       add(slot++, prefix + kHingeCoordinateNames[c] + (c < 3 ? ".torque" : ".force"),

@@ -299,6 +299,15 @@ class PlotFiguresTest : public QObject {
                          QStringList{QStringLiteral("--out"), Scratch(QStringLiteral("step.gif"))},
                      &output),
              1);  // unknown extension
+    // --at-time is read and checked as flexdyn-cli's (app/linear_source/option_values.h).
+    for (const char* bad : {"nan", "-1", "inf", "3 furlongs"}) {
+      QCOMPARE(RunPlot(QStringList{QStringLiteral("bode")} + LoopSource() +
+                           QStringList{QStringLiteral("--at-time"), QString::fromLatin1(bad),
+                                       QStringLiteral("--out"), Scratch(QStringLiteral("at_time.png"))},
+                       &output),
+               2);
+      QVERIFY2(output.contains(QStringLiteral("--at-time")), qPrintable(output));
+    }
   }
 };
 

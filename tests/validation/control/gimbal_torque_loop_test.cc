@@ -189,6 +189,58 @@ TEST(GimbalTorqueLoop, SlewRateLimitsTheAppliedTorque) {
   EXPECT_LT(e_theta, 1e-10);
 }
 
+// Motors of hinges with three free rotations act along Q's axes, limited by theta1..3's
+// actuator: specs. Two bodies on spherical hinges, at rest, each driven about one principal axis
+// (so the motion stays about that axis and w' = T / I exactly): a commanded 5 N m about z
+// clamped to 2 N m, w_z = 2 t / I_zz; a commanded 3 N m about x with slew_rate 2 N m/s, applied
+// F = 2 t while 3 - F > S tau (t < 1.49 s), w_x = t^2 / I_xx.
+TEST(GimbalTorqueLoop, QuaternionHingeMotorsAreLimitedAlongQ) {
+  const io::ResultsTable res = SimulateText("ball_motors", R"(
+flexdyn_model: 1
+name: ball_motors
+simulation: {t_end: 1.4 s, output_step: 0.01 s, rtol: 1e-11, atol: 1e-13}
+bodies:
+  - {name: a, mass: 1 kg, inertia: {xx: 1, yy: 1.5, zz: 2}}
+  - {name: b, mass: 1 kg, inertia: {xx: 1, yy: 1.5, zz: 2}}
+hinges:
+  - name: ball_a
+    p: {body: inertial}
+    q: {body: a}
+    type: spherical
+    coordinates: {theta3: {actuator: {max_torque: 2 N m}}}
+  - name: ball_b
+    p: {body: inertial, position: [5, 0, 0]}
+    q: {body: b}
+    type: spherical
+    coordinates: {theta1: {actuator: {max_torque: 10 N m, slew_rate: 2 N m/s}}}
+controllers:
+  - name: motors
+    blocks:
+      - {name: tz, type: constant, value: 5}
+      - {name: tx, type: constant, value: 3}
+    outputs: {hinge.ball_a.w_z.torque: tz, hinge.ball_b.w_x.torque: tx}
+)");
+  ASSERT_GT(res.num_rows(), 100);
+  const auto& t = res.column("t");
+  const auto& w_az = res.column("hinge.ball_a.w_z");
+  const auto& w_bx = res.column("hinge.ball_b.w_x");
+  const auto& F_b = res.column("hinge.ball_b.w_x.applied_torque");
+  double e_a = 0.0, e_b = 0.0, e_F = 0.0, off_axis = 0.0;
+  for (int i = 0; i < res.num_rows(); ++i) {
+    e_a = std::max(e_a, std::abs(w_az[i] - 2.0 * t[i] / 2.0));
+    e_b = std::max(e_b, std::abs(w_bx[i] - t[i] * t[i] / 1.0));
+    e_F = std::max(e_F, std::abs(F_b[i] - 2.0 * t[i]));
+    for (const char* c : {"hinge.ball_a.w_x", "hinge.ball_a.w_y", "hinge.ball_b.w_y", "hinge.ball_b.w_z"})
+      off_axis = std::max(off_axis, std::abs(res.column(c)[i]));
+  }
+  std::printf("spherical-hinge motors: |w_z - T_max t / I| %.2e, |w_x - S t^2 / (2 I)| %.2e rad/s, "
+              "|F - S t| %.2e N m, off-axis rates %.2e rad/s\n", e_a, e_b, e_F, off_axis);
+  EXPECT_LT(e_a, 1e-9);
+  EXPECT_LT(e_b, 1e-9);
+  EXPECT_LT(e_F, 1e-9);
+  EXPECT_LT(off_axis, 1e-12);
+}
+
 // Reference: samples/gimbal_torque_loop.yaml adds the slew-limited actuator's state; away from
 // its limits (at rest before the step at t = 1 s, and at t = 6 s when the step has settled) it is
 // the lag F' = (u - F) / tau, so the poles are the roots of J s^2 (tau s + 1) + kd s + kp = 0

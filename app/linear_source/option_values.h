@@ -1,5 +1,6 @@
 #pragma once
-// Number options of the flexdyn-cli commands, read and checked like the model file's values:
+// Number options of the flexdyn-cli commands (and of flexdyn-plot's model options, which share
+// app/linear_source), read and checked like the model file's values:
 // a plain SI number or "<number> <unit>" (io::ParseQuantity: 'nan', 'inf' and overflow are
 // errors), then the range check of the setting the value plays (integration::
 // CheckSimulationSetting). A bad value is a CLI11 validation error, which main() prints as

@@ -1,4 +1,4 @@
-#include "app/cli/option_values.h"
+#include "app/linear_source/option_values.h"
 
 #include <cstdio>
 
