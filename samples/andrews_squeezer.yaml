@@ -60,30 +60,45 @@ bodies:
     mass: 0.04325 kg
     center_of_mass: [0.00092, 0, 0]
     inertia: {xx: 2.194e-6, yy: 2.2306068e-6, zz: 2.2306068e-6}
+    geometry:  # display only: bars between the body's points (mm-thick)
+      - {type: box, size: [0.007, 0.003, 0.003], position: [0.0035, 0, 0], color: "#d04040"}
   - name: k2
     mass: 0.00365 kg
     center_of_mass: [-0.0115, 0, 0]
     inertia: {xx: 4.41e-7, yy: 9.237125e-7, zz: 9.237125e-7}
+    geometry:
+      - {type: box, size: [0.028, 0.002, 0.002], position: [-0.014, 0, 0], color: "#e0a030"}
   - name: k3
     mass: 0.02373 kg
     center_of_mass: [0.01043, -0.01874, 0]
     inertia: {xx: 13.588681748e-6, yy: 7.836465677e-6, zz: 16.170147425e-6, xy: 4.638223086e-6}
+    geometry:  # B-E and B-D (the spring point)
+      - {type: box, size: [0.002, 0.035, 0.002], position: [0, -0.0175, 0], color: "#4080d0"}
+      - {type: box, size: [0.0269, 0.002, 0.002], position: [0.01, -0.009, 0], orientation: {sequence: "123", angles: [0, 0, -41.99 deg]}, color: "#4080d0"}
   - name: k4
     mass: 0.00706 kg
     center_of_mass: [0, -0.00579, 0]
     inertia: {xx: 8.03380146e-7, yy: 5.667e-7, zz: 8.03380146e-7}
+    geometry:
+      - {type: box, size: [0.002, 0.02, 0.002], position: [0, -0.01, 0], color: "#40b060"}
   - name: k5
     mass: 0.07050 kg
     center_of_mass: [0.02308, 0.00916, 0]
     inertia: {xx: 17.6053448e-6, yy: 49.2443912e-6, zz: 55.159736e-6, xy: -14.9046024e-6}
+    geometry:
+      - {type: box, size: [0.04, 0.003, 0.003], position: [0.02, 0, 0], color: "#9050c0"}
   - name: k6
     mass: 0.00706 kg
     center_of_mass: [0.00579, 0, 0]
     inertia: {xx: 5.667e-7, yy: 8.03380146e-7, zz: 8.03380146e-7}
+    geometry:
+      - {type: box, size: [0.02, 0.002, 0.002], position: [0.01, 0, 0], color: "#40b0b0"}
   - name: k7
     mass: 0.05498 kg
     center_of_mass: [-0.01228, -0.00449, 0]
     inertia: {xx: 20.228402298e-6, yy: 27.410896032e-6, zz: 28.51929833e-6, xy: -3.031443256e-6}
+    geometry:
+      - {type: box, size: [0.002, 0.04, 0.003], position: [0, -0.02, 0], color: "#c06090"}
 hinges:
   # Tree: the seven angles of the benchmark, initial values as in the test set (consistent: the
   # loops close at them to round-off). All start at rest.
