@@ -103,6 +103,13 @@ std::string ClosestMatch(const std::string& word, const std::vector<std::string>
   return best_prefix >= 3 && unique ? best : "";
 }
 
+std::string MessageNumber(double x) {
+  std::ostringstream out;
+  out.precision(10);
+  out << x;
+  return out.str();
+}
+
 bool IsValidName(const std::string& name) {
   if (name.empty()) return false;
   const unsigned char first = static_cast<unsigned char>(name[0]);

@@ -67,6 +67,8 @@ int EditDistance(const std::string& a, const std::string& b);
 /// The candidate closest to `word` if it is a likely typo (small edit distance, or the one
 /// candidate sharing the longest prefix of at least 3 characters: "prism" -> "prismatic"), else "".
 std::string ClosestMatch(const std::string& word, const std::vector<std::string>& candidates);
+/// A value as messages show it: 10 significant digits ("1.570796327").
+std::string MessageNumber(double x);
 /// Letters, digits, '_' and '-', starting with a letter or '_'.
 bool IsValidName(const std::string& name);
 

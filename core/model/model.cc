@@ -2,7 +2,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -10,18 +9,10 @@
 #include <stdexcept>
 
 #include "core/dynamics/geometric_stiffness.h"
-#include "core/dynamics/multibody_kinematics.h"
-#include "core/dynamics/workspace.h"
+#include "core/dynamics/body_inertia.h"
 
 namespace flexdyn {
 namespace {
-
-std::string Num(double x) {
-  std::ostringstream out;
-  out.precision(10);
-  out << x;
-  return out.str();
-}
 
 double Interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
   if (at <= x.front()) {
@@ -98,8 +89,8 @@ void CompileCommanded(const CoordinateSpec& cs, const std::string& field, Diagno
                  "add e.g. 'servo_time_constant: 0.05 s' (acceleration = (command - rate) / "
                  "servo_time_constant)");
   if (c.rate_limit > 0.0 && std::abs(cs.rate) > c.rate_limit)
-    diags->Warning(c.loc, field + ".rate", "initial rate " + Num(cs.rate) +
-                   " exceeds rate_limit " + Num(c.rate_limit) +
+    diags->Warning(c.loc, field + ".rate", "initial rate " + MessageNumber(cs.rate) +
+                   " exceeds rate_limit " + MessageNumber(c.rate_limit) +
                    ": the servo brings it back within the limit");
 }
 
@@ -217,8 +208,8 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
         body.fe_mode_shapes = bs.flexible->fe.mode_shapes;
         if (bs.mass_properties_given && std::abs(bs.mass - body.inertia.mass()) > 1e-3 * bs.mass)
           diags->Warning(bs.loc, field + ".mass",
-                         "given mass " + Num(bs.mass) + " kg differs from the FE mass " +
-                             Num(body.inertia.mass()) + " kg; the FE value is used");
+                         "given mass " + MessageNumber(bs.mass) + " kg differs from the FE mass " +
+                             MessageNumber(body.inertia.mass()) + " kg; the FE value is used");
       } else if (bs.flexible) {
         body.inertia = dynamics::MakeInertiaFromModalIntegrals(bs.mass, bs.first_moment_B,
                                                                bs.inertia_B, bs.flexible->integrals);
@@ -248,7 +239,7 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
       if (J(0) <= tol || J(2) > J(0) + J(1) + tol)
         diags->Error(bs.loc, field + ".inertia",
                      "inertia is not physically realizable: principal moments about the mass "
-                     "centre " + Num(J(0)) + ", " + Num(J(1)) + ", " + Num(J(2)) + " kg m^2 "
+                     "centre " + MessageNumber(J(0)) + ", " + MessageNumber(J(1)) + ", " + MessageNumber(J(2)) + " kg m^2 "
                      "(each must be positive and no larger than the sum of the other two)",
                      "check the inertia about the reference point and the centre of mass");
 
@@ -257,7 +248,7 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
       const double lmax = eig.eigenvalues().maxCoeff();
       if (!(lmin > 1e-12 * lmax)) {
         diags->Error(bs.loc, field + ".inertia",
-                     "mass matrix is not positive definite (smallest eigenvalue " + Num(lmin) + ")",
+                     "mass matrix is not positive definite (smallest eigenvalue " + MessageNumber(lmin) + ")",
                      "check the inertia about the reference point: principal moments must be "
                      "positive and satisfy the triangle inequality, and the first moment must fit "
                      "the mass");
@@ -375,9 +366,9 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
             f.after_end == TimeFunctionSpec::AfterEnd::kUnspecified &&
             spec.simulation.t_end > f.table_time.back())
           diags->Warning(f.loc, cfield + ".prescribed",
-                         "the table ends at t = " + Num(f.table_time.back()) +
+                         "the table ends at t = " + MessageNumber(f.table_time.back()) +
                              " s, before the simulation's t_end = " +
-                             Num(spec.simulation.t_end) +
+                             MessageNumber(spec.simulation.t_end) +
                              " s: from then on the coordinate holds its last value (rate 0)",
                          "say what happens after the last row: 'after_end: hold_value', "
                          "'hold_rate' (on at the end rate) or 'error'");
@@ -568,105 +559,7 @@ std::shared_ptr<const Model> Compile(const ModelSpec& user_spec, const CompileOp
   if (diags->num_errors() > errors_before) return nullptr;
 
   for (int i = 0; i < M.num_u_; ++i) M.independent_speeds_.push_back(i);
-  if (M.has_loops()) {
-    dynamics::Workspace ws(M);
-    // Position closure: Gauss-Newton with minimum-norm steps on the tree positions.
-    auto closure = [&](const Eigen::VectorXd& q) {
-      dynamics::UpdatePositions(M, 0.0, q, &ws);
-      std::vector<double> e;
-      for (int k : M.loop_hinges_)
-        for (int c : M.hinges_[k].constrained_coords) e.push_back(ws.hinges[k].closure(c));
-      return Eigen::VectorXd(Eigen::Map<Eigen::VectorXd>(e.data(), static_cast<int>(e.size())));
-    };
-    const Eigen::VectorXd q_user = q0;
-    Eigen::VectorXd e = closure(q0);
-    for (int iter = 0; iter < 30 && e.norm() > 1e-12 && q0.size() > 0; ++iter) {
-      Eigen::MatrixXd J(e.size(), q0.size());
-      for (int i = 0; i < q0.size(); ++i) {
-        Eigen::VectorXd qp = q0, qm = q0;
-        qp(i) += 1e-7;
-        qm(i) -= 1e-7;
-        J.col(i) = (closure(qp) - closure(qm)) / 2e-7;
-      }
-      q0 -= J.completeOrthogonalDecomposition().solve(e);
-      for (int k : M.tree_order_)
-        if (M.hinges_[k].quaternion) q0.segment<4>(M.hinges_[k].q_offset).normalize();
-      e = closure(q0);
-    }
-    if (e.norm() > 1e-8) {
-      const Hinge& h = M.hinges_[M.loop_hinges_.front()];
-      diags->Error(spec.hinges[M.loop_hinges_.front()].loc, "hinges[" + h.name + "]",
-                   "closed-loop constraints contradict each other: closure error " +
-                       Num(e.norm()) + " remains after projecting the initial positions",
-                   "the kinematic equations are not determinate (CR-144020 p. II-6): free more "
-                   "hinge coordinates, add flexible modes, or correct the loop geometry");
-      return nullptr;
-    }
-    for (int i = 0; i < q0.size(); ++i)
-      if (std::abs(q0(i) - q_user(i)) > 1e-9)
-        diags->Note(SourceLoc{spec.source_file}, M.position_names_[i],
-                    "initial value " + Num(q_user(i)) + " replaced by " + Num(q0(i)) +
-                        " to close the loop(s)");
-    // Velocity constraints of the loops: C u = rhs. Column-pivoted QR picks the dependent
-    // speeds (the report's pivot idea, II-5): the first rank(C) pivot columns.
-    dynamics::UpdatePositions(M, 0.0, q0, &ws);
-    Eigen::MatrixXd C;
-    {
-      Eigen::VectorXd unit = Eigen::VectorXd::Zero(M.num_u_);
-      std::vector<Eigen::VectorXd> cols;
-      for (int i = 0; i < M.num_u_; ++i) {
-        unit.setZero();
-        unit(i) = 1.0;
-        dynamics::UpdateVelocities(M, 0.0, unit, true, &ws);
-        cols.push_back(dynamics::CalcLoopVelocityResidual(M, true, &ws));
-      }
-      C.resize(cols.empty() ? 0 : cols[0].size(), M.num_u_);
-      for (int i = 0; i < M.num_u_; ++i) C.col(i) = cols[i];
-    }
-    std::vector<int> dependent;
-    int rank = 0;
-    if (C.size() > 0) {
-      // The rates the user gave (non-zero) are kept: their columns are scaled down so that the
-      // pivoting picks them as dependent only when the loop leaves no other choice.
-      Eigen::MatrixXd C_pick = C;
-      for (int i = 0; i < M.num_u_; ++i)
-        if (u0(i) != 0.0) C_pick.col(i) *= 1e-6;
-      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(C_pick);
-      qr.setThreshold(1e-9);
-      rank = static_cast<int>(qr.rank());
-      for (int i = 0; i < rank; ++i) dependent.push_back(qr.colsPermutation().indices()(i));
-    }
-    std::sort(dependent.begin(), dependent.end());
-    M.dependent_speeds_ = dependent;
-    M.independent_speeds_.clear();
-    for (int i = 0; i < M.num_u_; ++i)
-      if (!std::binary_search(dependent.begin(), dependent.end(), i)) M.independent_speeds_.push_back(i);
-    if (rank < C.rows())
-      diags->Warning(SourceLoc{spec.source_file}, "hinges",
-                     std::to_string(C.rows() - rank) + " of " + std::to_string(C.rows()) +
-                         " closed-loop constraints are redundant (e.g. a planar loop of 3-D "
-                         "hinges); the run uses minimum-norm multipliers");
-    const Eigen::VectorXd u_user = u0;
-    const double residual = dynamics::SolveDependentSpeeds(M, 0.0, &u0, &ws);
-    if (residual > 1e-8 * (1.0 + u0.norm())) {
-      diags->Error(SourceLoc{spec.source_file}, "hinges",
-                   "closed-loop velocity constraints cannot be satisfied (residual " +
-                       Num(residual) + ")",
-                   "check prescribed rates in the loop");
-      return nullptr;
-    }
-    for (int i : dependent) {
-      if (std::abs(u0(i) - u_user(i)) <= 1e-9 * (1.0 + std::abs(u_user(i)))) continue;  // round-off
-      if (u_user(i) != 0.0)
-        diags->Warning(SourceLoc{spec.source_file}, M.speed_names_[i],
-                       "the given rate " + Num(u_user(i)) + " contradicts the other given rates "
-                           "of the closed loop; replaced by the consistent " + Num(u0(i)),
-                       "give rates only to as many coordinates as the loop has degrees of freedom");
-      else
-        diags->Note(SourceLoc{spec.source_file}, M.speed_names_[i],
-                    "dependent rate set to " + Num(u0(i)) + " by the closed loop");
-    }
-  }
+  if (M.has_loops() && !CompileLoopInitialState(spec, &M, &q0, &u0, diags)) return nullptr;
   M.initial_state_.resize(M.num_states());
   M.initial_state_.head(M.num_q_) = q0;
   for (size_t i = 0; i < M.independent_speeds_.size(); ++i)

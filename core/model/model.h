@@ -342,6 +342,8 @@ class Model {
   friend void CompileForceElements(const ModelSpec&, Model*, Diagnostics*);
   friend void CompileControllers(const ModelSpec&, Model*, Diagnostics*);
   friend void CompileActuators(const ModelSpec&, Model*, Diagnostics*);
+  friend bool CompileLoopInitialState(const ModelSpec&, Model*, Eigen::VectorXd*, Eigen::VectorXd*,
+                                      Diagnostics*);
   std::string name_;
   std::vector<Body> bodies_;
   std::vector<Hinge> hinges_;
@@ -393,6 +395,14 @@ void CompileWheels(const ModelSpec& spec, Model* model, Diagnostics* diagnostics
 /// The generalized-force actuators (Model::actuators()) and their commands and states; called
 /// by CompileControllers. core/model/compile_controllers.cc.
 void CompileActuators(const ModelSpec& spec, Model* model, Diagnostics* diagnostics);
+
+/// Consistent initial state of a model with closed loops (docs/theory.md 5.2): picks the
+/// dependent speeds, closes the initial positions *q (independent hinge coordinates held,
+/// the rest moved by the smallest correction) and sets the dependent rates in *u; notes and
+/// warnings say what changed. False, with an error, if the loops cannot be closed.
+/// core/model/compile_loops.cc.
+bool CompileLoopInitialState(const ModelSpec& spec, Model* model, Eigen::VectorXd* q,
+                             Eigen::VectorXd* u, Diagnostics* diagnostics);
 
 /// Compiles spec.controllers against the model's signals and commands (after CompileWheels) and
 /// appends their continuous states. core/model/compile_controllers.cc.

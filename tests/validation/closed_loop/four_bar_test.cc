@@ -7,6 +7,10 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
 
 #include "validation/validation_util.h"
 
@@ -67,13 +71,61 @@ TEST(FourBar, RedundantLoopRunsAndFollowsPlanarEnergyRelation) {
   EXPECT_LT(MaxRelativeDrift(energy), 1e-6);
 }
 
+// Peer energy drift of the same linkage as a two-state ODE (tests/validation/peer/
+// four_bar_reduced.py, SciPy): `method` at `rtol`, from scipy/four_bar_energy_drift.txt.
+double PeerEnergyDrift(const std::string& method, double rtol) {
+  std::ifstream in(SourcePath("tests/validation/peer/scipy/four_bar_energy_drift.txt"));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string name;
+    double peer_rtol = 0.0, drift = 0.0;
+    long evaluations = 0;
+    fields >> name >> peer_rtol >> evaluations >> drift;
+    if (fields && name == method && std::abs(peer_rtol / rtol - 1.0) < 1e-9) return drift;
+  }
+  ADD_FAILURE() << "no peer drift for " << method << " at rtol " << rtol;
+  return NAN;
+}
+
+// The crank angle and rate against the peer's reduced equation J(phi) phi_ddot + J'/2 phi_dot^2
+// = 0 (Radau IIA at rtol 1e-13, its own spread vs DOP853 2.1e-12), every 0.5 s over 10 s. The
+// initial closure holds the crank at its given 90 deg (the dependent angles move), so both start
+// from the same state. Measured 2.9e-10 rad, 5.7e-10 rad/s at rtol 1e-12.
+TEST(FourBar, CrankFollowsTheReducedEquationOfThePeer) {
+  const io::ResultsTable r = SimulateSample("samples/four_bar.yaml", "four_bar_peer",
+                                            "--t-end 10 --atol 1e-14 --rtol 1e-12 --output-step 0.5");
+  Diagnostics diags;
+  const std::optional<io::ResultsTable> peer = io::ReadResultsCsv(
+      SourcePath("tests/validation/peer/scipy/four_bar_trajectory.csv"), &diags);
+  ASSERT_TRUE(peer) << diags.FormatAll();
+  ASSERT_EQ(r.num_rows(), peer->num_rows());
+  const auto& phi = r.column("hinge.crank_pivot.theta3");
+  const auto& phi_dot = r.column("hinge.crank_pivot.theta3_dot");
+  EXPECT_EQ(phi[0], M_PI / 2);  // held, not moved by the initial closure
+  double worst_phi = 0.0, worst_rate = 0.0;
+  for (int i = 0; i < r.num_rows(); ++i) {
+    EXPECT_NEAR(r.column("t")[i], peer->column("t")[i], 1e-12);
+    worst_phi = std::max(worst_phi, std::abs(phi[i] - peer->column("phi")[i]));
+    worst_rate = std::max(worst_rate, std::abs(phi_dot[i] - peer->column("phi_dot")[i]));
+  }
+  std::printf("four-bar vs reduced-ODE peer: crank angle %.2e rad, rate %.2e rad/s (%.2f turns)\n",
+              worst_phi, worst_rate, (phi.back() - phi.front()) / (2 * M_PI));
+  EXPECT_LT(worst_phi, 5e-9);
+  EXPECT_LT(worst_rate, 5e-9);
+}
+
 // Loops closed at position level in every evaluation (CloseLoopPositions, docs/theory.md 5.2):
-// the outputs lie on the loop to round-off, and the energy error left is the integrator's own
-// (it falls with the tolerance). Reference: the planar loop gap from the output angles by hand,
-// and T = const (no forces). Measured 2026-12-20, atol 1e-14, 10 s: drift 7.0e-7, 7.4e-9,
-// 9.8e-11 at rtol 1e-8, 1e-10, 1e-12.
+// the outputs lie on the loop to round-off, and the energy error left is the integrator's own:
+// it falls with the tolerance and is that of a peer Adams code (ODEPACK's LSODA in SciPy) on
+// the two-state equation with no loop at all, within a factor 4 (measured 3.3, 2.7, 3.0).
+// Reference: the planar loop gap from the output angles by hand, T = const (no forces), the
+// peer. Measured 2026-12-20, atol 1e-14, 10 s: drift 6.4e-7, 7.0e-9, 9.7e-11 at rtol 1e-8,
+// 1e-10, 1e-12 (LSODA 2.0e-7, 2.6e-9, 3.2e-11; DOP853 9.9e-8, 1.4e-9, 7.5e-12).
 TEST(FourBar, LoopClosedAtPositionLevelAndEnergyErrorFallsWithTolerance) {
   double drift[3];
+  const double rtol_value[3] = {1e-8, 1e-10, 1e-12};
   const char* rtol[3] = {"1e-8", "1e-10", "1e-12"};
   for (int k = 0; k < 3; ++k) {
     const io::ResultsTable r = SimulateSample(
@@ -98,10 +150,13 @@ TEST(FourBar, LoopClosedAtPositionLevelAndEnergyErrorFallsWithTolerance) {
                 rtol[k], worst_gap, worst_closure, drift[k]);
     EXPECT_LT(worst_gap, 1e-13) << rtol[k];  // on the loop whatever the tolerance
     EXPECT_LT(worst_closure, 1e-13) << rtol[k];
+    const double lsoda = PeerEnergyDrift("LSODA", rtol_value[k]);
+    std::printf("  vs LSODA on the two-state ODE: %.2e (ratio %.2f)\n", lsoda, drift[k] / lsoda);
+    EXPECT_LT(drift[k], 4.0 * lsoda) << rtol[k];
   }
   EXPECT_LT(drift[1], 2e-8);
   EXPECT_LT(drift[2], 1e-9);
-  // Proportional to the tolerance (measured ratios 95 and 76 per factor 100).
+  // Proportional to the tolerance (measured ratios 92 and 76 per factor 100).
   EXPECT_GT(drift[0] / drift[1], 30.0);
   EXPECT_GT(drift[1] / drift[2], 30.0);
 }

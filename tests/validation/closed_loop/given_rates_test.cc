@@ -56,6 +56,9 @@ TEST(ClosedLoopGivenRates, EachGivenRateIsKept) {
     double rel[3];
     for (int k = 0; k < 3; ++k) rel[k] = first(names[k], "_dot");
     EXPECT_NEAR(rel[given], 3.0, 1e-12);
+    // Its angle is held too (the initial closure moves the dependent coordinates only).
+    const double initial_deg[3] = {90.0, -70.67, 75.52};  // samples/four_bar.yaml
+    EXPECT_NEAR(first(names[given], ""), initial_deg[given] * M_PI / 180.0, 1e-14);
     // Absolute link angles and the hand velocity analysis.
     const double th2 = first("crank_pivot", "");
     const double th3 = th2 + first("crank_coupler", "");
@@ -89,6 +92,21 @@ TEST(ClosedLoopGivenRates, ContradictingRatesWarn) {
   ASSERT_EQ(RunCli("simulate " + model + " --t-end 0.05 --out " + ScratchPath("four_bar_two_rates.csv"),
                    &output), 0) << output;
   EXPECT_NE(output.find("contradicts the other given rates"), std::string::npos) << output;
+}
+
+TEST(ClosedLoopGivenRates, HeldAngleTheLoopCannotReachGivesWay) {
+  // Coupler and rocker aligned (180 deg) would need |CD| = b + c = 5 m > a + d = 4 m: holding
+  // that angle cannot close the loop, so all angles take the smallest correction, and the note
+  // names the held one.
+  std::string text = FourBarWithRate("coupler_rocker", "3 rad/s");
+  text = std::regex_replace(text, std::regex("initial: 75.52 deg"), "initial: 180 deg");
+  const std::string model = ScratchPath("four_bar_unreachable_angle.yaml");
+  std::ofstream(model) << text;
+  std::string output;
+  ASSERT_EQ(RunCli("validate " + model, &output), 0) << output;
+  EXPECT_NE(output.find("hinge.coupler_rocker.theta3: initial value 3.14159"), std::string::npos)
+      << output;
+  EXPECT_NE(output.find("to close the loop"), std::string::npos) << output;
 }
 
 }  // namespace
