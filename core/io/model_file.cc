@@ -303,6 +303,9 @@ struct BodyInfo {
   bool finite_element = false;
   int num_modes = 0;
   int num_nodes = 0;
+  // With `modes: [k1, ...]`: the modes the integrals / mode shapes were given for (every mode;
+  // 0 without a list). Points on the body may be given for these too (ModalColumns).
+  Eigen::Index mode_source_count = 0;
 };
 
 // Where the second YAML document of `text` starts: its '---' (or, after a '...', its first
@@ -357,6 +360,10 @@ class ModelReader {
                    Eigen::VectorXd* value);
   bool ModalMatrix(const Item& item, const Dimension& dimension, const FlexibleSpec& flex,
                    Eigen::MatrixXd* value);
+  // What points on the flexible bodies read need for their modal_translation / modal_rotation
+  // (SectionReader::ModalColumns): of one body, and of all of them for the section readers.
+  BodyModes ModesOf(const BodyInfo& info) const;
+  BodyModesByName ModesOfBodies() const;
   void ReadGeometricStiffness(const Item& item, FlexibleSpec* flex);
   void ReadHinge(const Item& item, size_t index, HingeSpec* hinge);
   void ReadHingePoint(const Item& item, HingePointSpec* point);
@@ -500,9 +507,11 @@ ModelSpec ModelReader::Read(const std::string& text) {
       spec_.hinges.push_back(std::move(hinge));
     }
   }
-  ReadEnvironmentSections(root, r_.file(), diags_, &spec_);  // model_file_environment.cc
+  // Sensors and force-element points on a body with a modes list: 3 x N or 3 x every mode.
+  const BodyModesByName body_modes = ModesOfBodies();
+  ReadEnvironmentSections(root, r_.file(), diags_, body_modes, &spec_);  // model_file_environment.cc
   ReadControllerSection(root, r_.file(), diags_, &spec_.controllers);  // model_file_control.cc
-  ReadForceElementSection(root, r_.file(), diags_, &spec_);  // model_file_forces.cc
+  ReadForceElementSection(root, r_.file(), diags_, body_modes, &spec_);  // model_file_forces.cc
   if (const Item* layout = top.Find("layout"))  // model_file_geometry.cc
     ReadLayoutSection(*layout, spec_, r_.file(), diags_, &spec_.layout);
   return spec_;
@@ -655,6 +664,7 @@ void ModelReader::ReadBody(const Item& raw_item, size_t index, BodySpec* body) {
     info.finite_element = fe;
     info.num_modes = body->flexible->num_modes;
     info.num_nodes = static_cast<int>(body->flexible->fe.node_positions_B.rows());
+    info.mode_source_count = body->flexible->mode_numbers.empty() ? 0 : mode_source_count_;
   }
   // Display shapes last: fe_mesh triangles are checked against the FE nodes just read.
   if (const Item* geometry = f.Find("geometry"))
@@ -855,22 +865,9 @@ void ModelReader::ReadModalIntegrals(const Item& item, int modes_given, Flexible
   // The chosen modes' integrals: mode j of the body is mode chosen[j] of the given matrices.
   const auto col = [&](Eigen::Index j) { return static_cast<Eigen::Index>(chosen[static_cast<size_t>(j)] - 1); };
   const Eigen::Index m = num_chosen;
-  if (mi.a.cols() == n) {
-    Eigen::MatrixXd picked(3, m);
-    for (Eigen::Index j = 0; j < m; ++j) picked.col(j) = mi.a.col(col(j));
-    mi.a = picked;
-  }
-  if (mi.d0.rows() == 3 && mi.d0.cols() == n) {
-    Eigen::MatrixXd picked(3, m);
-    for (Eigen::Index j = 0; j < m; ++j) picked.col(j) = mi.d0.col(col(j));
-    mi.d0 = picked;
-  }
-  if (mi.e.rows() == n && mi.e.cols() == n) {
-    Eigen::MatrixXd picked(m, m);
-    for (Eigen::Index i = 0; i < m; ++i)
-      for (Eigen::Index j = 0; j < m; ++j) picked(i, j) = mi.e(col(i), col(j));
-    mi.e = picked;
-  }
+  if (mi.a.cols() == n) mi.a = ListedModes(mi.a, chosen, false);
+  if (mi.d0.rows() == 3 && mi.d0.cols() == n) mi.d0 = ListedModes(mi.d0, chosen, false);
+  if (mi.e.rows() == n && mi.e.cols() == n) mi.e = ListedModes(mi.e, chosen, true);
   if (mi.b.size() == static_cast<size_t>(n)) {
     std::vector<Eigen::Matrix3d> picked;
     for (Eigen::Index j = 0; j < m; ++j) picked.push_back(mi.b[static_cast<size_t>(col(j))]);
@@ -958,11 +955,7 @@ void ModelReader::ReadFiniteElement(const Item& item, int modes_given, FlexibleS
         // Either all columns (take the chosen ones) or exactly the chosen ones (as written back).
         if (order == "report") m = to_node_order_rows(m);
         mode_source_count_ = m.cols();
-        if (m.cols() != static_cast<Eigen::Index>(chosen.size())) {
-          Eigen::MatrixXd picked(m.rows(), static_cast<Eigen::Index>(chosen.size()));
-          for (size_t j = 0; j < chosen.size(); ++j) picked.col(static_cast<Eigen::Index>(j)) = m.col(chosen[j] - 1);
-          m = picked;
-        }
+        if (m.cols() != static_cast<Eigen::Index>(chosen.size())) m = ListedModes(m, chosen, false);
         fe.mode_shapes = m;
         flex->num_modes = static_cast<int>(chosen.size());
       } else if (modes_given > m.cols()) {
@@ -1050,11 +1043,24 @@ bool ModelReader::ModalMatrix(const Item& item, const Dimension& dimension, cons
                      "N x N for the " + std::to_string(n) + " listed modes, or " + std::to_string(all) + " x " +
                          std::to_string(all) + " for every mode-shape column"))
     return false;
-  value->resize(n, n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j)
-      (*value)(i, j) = m(flex.mode_numbers[static_cast<size_t>(i)] - 1, flex.mode_numbers[static_cast<size_t>(j)] - 1);
+  *value = ListedModes(m, flex.mode_numbers, true);
   return true;
+}
+
+BodyModes ModelReader::ModesOf(const BodyInfo& info) const {
+  BodyModes modes;
+  modes.num_modes = info.num_modes;
+  modes.given = info.mode_source_count;
+  const BodySpec& body = spec_.bodies[static_cast<size_t>(info.index)];
+  if (body.flexible) modes.listed = body.flexible->mode_numbers;
+  return modes;
+}
+
+BodyModesByName ModelReader::ModesOfBodies() const {
+  BodyModesByName modes;
+  for (const auto& [name, info] : body_info_)
+    if (info.flexible) modes[name] = ModesOf(info);
+  return modes;
 }
 
 void ModelReader::ReadStiffnessAndDamping(const MapFields& flex_fields, FlexibleSpec* flex) {
@@ -1448,8 +1454,6 @@ void ModelReader::ReadHingePoint(const Item& item, HingePointSpec* point) {
   }
   const Eigen::Index n = info->num_modes;
   if (n <= 0) return;  // the body's modes could not be read; reported there
-  const std::string why = "3 x N for body " + Quote(point->body) + " with N = " +
-                          std::to_string(n) + " modes";
   if (fe_node != nullptr) {
     if (!info->finite_element) {
       r_.Error(*fe_node, "fe_node needs a finite_element body; " + Quote(point->body) +
@@ -1481,12 +1485,11 @@ void ModelReader::ReadHingePoint(const Item& item, HingePointSpec* point) {
   }
   point->modal_translation = Eigen::MatrixXd::Zero(3, n);
   point->modal_rotation = Eigen::MatrixXd::Zero(3, n);
-  if (translation != nullptr) {
-    r_.MatrixOfShape(*translation, kDimensionless, 3, n, why, &point->modal_translation);
-  }
-  if (rotation != nullptr) {
-    r_.MatrixOfShape(*rotation, kDimensionless, 3, n, why, &point->modal_rotation);
-  }
+  // With a modes list: 3 x N for the listed modes, or 3 x every mode (the listed columns taken),
+  // as the body's own per-mode entries (docs/model-format.md "modes").
+  const BodyModes modes = ModesOf(*info);
+  if (translation != nullptr) r_.ModalColumns(*translation, point->body, modes, &point->modal_translation);
+  if (rotation != nullptr) r_.ModalColumns(*rotation, point->body, modes, &point->modal_rotation);
 }
 
 void ModelReader::ReadMisalignment(const Item& item, Eigen::Matrix3d* R_BP0) {

@@ -33,8 +33,9 @@ struct BodyInfo {
 
 class EnvironmentReader : public SectionReader {
  public:
-  EnvironmentReader(const std::string& file, Diagnostics* diagnostics, ModelSpec* spec)
-      : SectionReader(file, diagnostics), spec_(spec) {
+  EnvironmentReader(const std::string& file, Diagnostics* diagnostics,
+                    const BodyModesByName& body_modes, ModelSpec* spec)
+      : SectionReader(file, diagnostics), spec_(spec), body_modes_(body_modes) {
     for (size_t i = 0; i < spec->bodies.size(); ++i) {
       const BodySpec& b = spec->bodies[i];
       if (b.name.empty() || body_info_.count(b.name)) continue;
@@ -108,6 +109,7 @@ class EnvironmentReader : public SectionReader {
   void ReadWheel(const Item& item, WheelSpec* wheel);
 
   ModelSpec* spec_;
+  const BodyModesByName& body_modes_;  // modes lists: 3 x N or 3 x every mode (ModalColumns)
   std::map<std::string, BodyInfo> body_info_;
   std::vector<std::string> body_names_;
   std::map<std::string, int> sensor_lines_;
@@ -257,12 +259,15 @@ void EnvironmentReader::ReadSensor(const Item& raw_item, SensorSpec* sensor) {
     if (position == nullptr) point.position_B = fe.node_positions_B.row(point.fe_node).transpose();
     return;
   }
-  const std::string why =
-      "3 x N for body " + Quote(point.body) + " with N = " + std::to_string(n) + " modes";
   point.modal_translation = Eigen::MatrixXd::Zero(3, n);
   point.modal_rotation = Eigen::MatrixXd::Zero(3, n);
-  if (translation != nullptr) Matrix(*translation, 3, n, why, &point.modal_translation);
-  if (rotation != nullptr) Matrix(*rotation, 3, n, why, &point.modal_rotation);
+  // With a modes list: 3 x N for the listed modes, or 3 x every mode (the listed columns taken),
+  // as hinge points (docs/model-format.md "modes").
+  BodyModes modes;
+  if (auto it = body_modes_.find(point.body); it != body_modes_.end()) modes = it->second;
+  modes.num_modes = n;
+  if (translation != nullptr) ModalColumns(*translation, point.body, modes, &point.modal_translation);
+  if (rotation != nullptr) ModalColumns(*rotation, point.body, modes, &point.modal_rotation);
 }
 
 void EnvironmentReader::ReadMisalignment(const Item& item, Eigen::Matrix3d* R_BS0) {
@@ -756,9 +761,10 @@ const std::vector<std::string>& EnvironmentSectionKeys() {
 }
 
 void ReadEnvironmentSections(const YAML::Node& root, const std::string& path,
-                             Diagnostics* diagnostics, ModelSpec* spec) {
+                             Diagnostics* diagnostics, const BodyModesByName& body_modes,
+                             ModelSpec* spec) {
   if (!root.IsMap()) return;
-  EnvironmentReader reader(path, diagnostics, spec);
+  EnvironmentReader reader(path, diagnostics, body_modes, spec);
   auto item = [&](const char* key) {
     const YAML::Node node = root[key];
     SourceLoc loc{path, 0, 0};

@@ -16,17 +16,24 @@ constexpr const char* kSection = "force_elements";
 struct BodyInfo {
   int index = -1;
   int num_nodes = 0;
+  int num_modes = 0;
+  bool flexible = false;
   bool finite_element = false;
 };
 
 class ForceElementReader : public SectionReader {
  public:
-  ForceElementReader(const std::string& file, Diagnostics* diagnostics, const ModelSpec& spec)
-      : SectionReader(file, diagnostics), spec_(spec) {
+  ForceElementReader(const std::string& file, Diagnostics* diagnostics,
+                     const BodyModesByName& body_modes, const ModelSpec& spec)
+      : SectionReader(file, diagnostics), spec_(spec), body_modes_(body_modes) {
     for (size_t i = 0; i < spec.bodies.size(); ++i) {
       const BodySpec& b = spec.bodies[i];
       BodyInfo info;
       info.index = static_cast<int>(i);
+      if (b.flexible) {
+        info.flexible = true;
+        info.num_modes = b.flexible->num_modes;
+      }
       if (b.flexible && b.flexible->source == FlexibleSpec::Source::kFiniteElement) {
         info.finite_element = true;
         info.num_nodes = static_cast<int>(b.flexible->fe.node_positions_B.rows());
@@ -45,6 +52,7 @@ class ForceElementReader : public SectionReader {
   bool Matrix6(const Item& item, const std::string& what, Eigen::Matrix<double, 6, 6>* value);
 
   const ModelSpec& spec_;
+  const BodyModesByName& body_modes_;  // modes lists: 3 x N or 3 x every mode (ModalColumns)
   std::map<std::string, BodyInfo> bodies_;
   std::vector<std::string> body_names_;
   std::map<std::string, int> name_lines_;
@@ -169,10 +177,20 @@ void ForceElementReader::ReadPoint(const Item& item, HingePointSpec* point) {
   const Item* fe_node = Find(f, "fe_node");
   const Item* translation = Find(f, "modal_translation");
   const Item* rotation = Find(f, "modal_rotation");
-  auto matrix = [this](const Item& m, Eigen::MatrixXd* value) {
+  // On a flexible body whose modes were read: 3 x N, or with a modes list also 3 x every mode
+  // (the listed columns taken), as hinge points (docs/model-format.md "modes"). Elsewhere the
+  // sizes are checked by Compile().
+  auto matrix = [&](const Item& m, Eigen::MatrixXd* value) {
+    if (info != nullptr && info->flexible && info->num_modes > 0) {
+      BodyModes modes;
+      if (auto it = body_modes_.find(point->body); it != body_modes_.end()) modes = it->second;
+      modes.num_modes = info->num_modes;
+      ModalColumns(m, point->body, modes, value);
+      return;
+    }
     std::string origin;
     auto element = [this](const Item& x, double* v) { return Quantity(x, kDimensionless, v); };
-    SectionReader::Matrix(m, element, value, &origin);  // sizes are checked by Compile()
+    SectionReader::Matrix(m, element, value, &origin);
   };
   if (translation != nullptr) matrix(*translation, &point->modal_translation);
   if (rotation != nullptr) matrix(*rotation, &point->modal_rotation);
@@ -276,10 +294,11 @@ const std::vector<std::string>& ForceElementSectionKeys() {
 }
 
 void ReadForceElementSection(const YAML::Node& root, const std::string& path,
-                             Diagnostics* diagnostics, ModelSpec* spec) {
+                             Diagnostics* diagnostics, const BodyModesByName& body_modes,
+                             ModelSpec* spec) {
   const YAML::Node node = static_cast<const YAML::Node&>(root)[kSection];
   if (!node.IsDefined()) return;
-  ForceElementReader reader(path, diagnostics, *spec);
+  ForceElementReader reader(path, diagnostics, body_modes, *spec);
   reader.ReadSection(reader.Child(node, kSection), &spec->force_elements);
 }
 

@@ -326,6 +326,48 @@ bool SectionReader::Rotation(const Item& item, const std::string& what, Eigen::M
 
 // A signal-valued number: plain (SI) or "<number> <unit>" of any dimension (control signals
 // carry whatever unit they measure). With allow_inf, "inf", "-inf", ".inf", "-.inf" too.
+Eigen::MatrixXd ListedModes(const Eigen::MatrixXd& m, const std::vector<int>& listed, bool rows) {
+  const Eigen::Index n = static_cast<Eigen::Index>(listed.size());
+  const auto k = [&](Eigen::Index j) { return static_cast<Eigen::Index>(listed[static_cast<size_t>(j)] - 1); };
+  Eigen::MatrixXd out(rows ? n : m.rows(), n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < out.rows(); ++i) out(i, j) = m(rows ? k(i) : i, k(j));
+  return out;
+}
+
+bool SectionReader::ModalColumns(const Item& item, const std::string& body, const BodyModes& modes,
+                                 Eigen::MatrixXd* value) {
+  const Eigen::Index n = modes.num_modes;
+  const Eigen::Index all = modes.given;
+  const bool either = !modes.listed.empty() && all > 0 && all != n && modes.listed.back() <= all;
+  Eigen::MatrixXd m;
+  std::string origin;
+  auto element = [this](const Item& e, double* x) { return Quantity(e, kDimensionless, x); };
+  if (!Matrix(item, element, &m, &origin)) return false;
+  if (m.rows() == 3 && m.cols() == n) {
+    *value = m;
+    return true;
+  }
+  if (either && m.rows() == 3 && m.cols() == all) {
+    *value = ListedModes(m, modes.listed, false);
+    return true;
+  }
+  const std::string shape = "matrix is " + std::to_string(m.rows()) + " x " + std::to_string(m.cols()) + origin;
+  if (!either) {
+    Error(item,
+          shape + ", expected 3 x " + std::to_string(n) + " (3 x N for body " + Quote(body) + " with N = " +
+              std::to_string(n) + " modes)",
+          "give a 3 x " + std::to_string(n) + " matrix");
+  } else {
+    Error(item,
+          shape + ", expected 3 x " + std::to_string(n) + " or 3 x " + std::to_string(all) +
+              " (3 x N for the listed modes, or 3 x every mode; body " + Quote(body) + " lists " +
+              std::to_string(n) + " of " + std::to_string(all) + " modes)",
+          "give one column per listed mode, or one per mode the body's matrices were given for");
+  }
+  return false;
+}
+
 bool SectionReader::AnyQuantity(const Item& item, double* value, bool allow_inf) {
   if (!ExpectScalar(item, "a number")) return false;
   const std::string s = item.node.Scalar();

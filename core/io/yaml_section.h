@@ -43,6 +43,25 @@ void EmitTimeFunctionKeys(YAML::Emitter& out, const TimeFunctionSpec& f,
 /// The inverse of SectionReader::ReadTimeFunction.
 void EmitTimeFunction(YAML::Emitter& out, const LoadFunctionSpec& f);
 
+/// `modes: [k1, k2, ...]` (docs/model-format.md "modes"): the listed (1-based, increasing)
+/// columns of m, a matrix given for every mode; with `rows` also the listed rows (an all x all
+/// matrix becomes N x N).
+Eigen::MatrixXd ListedModes(const Eigen::MatrixXd& m, const std::vector<int>& listed, bool rows);
+
+/// What the readers of points on a flexible body (hinge points, sensors, force-element ends)
+/// need to know of the body for modal_translation / modal_rotation: its N modes, its `modes:`
+/// list (empty for `modes: N`) and, with a list, how many modes the body's data were given for
+/// (every mode of `a` or every mode-shape column; N when given for the listed modes only, as a
+/// model is written back; 0 without a list).
+struct BodyModes {
+  Eigen::Index num_modes = 0;
+  std::vector<int> listed;
+  Eigen::Index given = 0;
+};
+/// BodyModes of the flexible bodies read, by body name (core/io/model_file.cc passes them to the
+/// section readers).
+using BodyModesByName = std::map<std::string, BodyModes>;
+
 /// A YAML value together with where it is and its field path.
 struct Item {
   YAML::Node node;
@@ -107,6 +126,11 @@ class SectionReader {
   /// rotation matrix (orthonormal to 1e-6, det +1). `what` names the map in messages
   /// ("misalignment", "orientation"). Used by hinge points and geometry shapes.
   bool Rotation(const Item& item, const std::string& what, Eigen::Matrix3d* value);
+  /// modal_translation / modal_rotation of a point on flexible body `body`: plain numbers inline
+  /// or {file: path}, 3 x N; with a modes list also 3 x every mode (modes.given columns; the
+  /// listed columns are taken). Any other shape is an error naming the widths accepted.
+  bool ModalColumns(const Item& item, const std::string& body, const BodyModes& modes,
+                    Eigen::MatrixXd* value);
   /// A function of time: a value, or {type: constant|step|pulse_train|ramp|polynomial|sinusoid|
   /// table, ...} (docs/model-format.md "loads"). Values are in `dimension` (rates per s, the
   /// polynomial's c_k per s^k), or in any unit when dimension is null. `what` names it in

@@ -265,5 +265,41 @@ hinges:
   EXPECT_NE(d3.FormatAll().find("not both"), std::string::npos) << d3.FormatAll();
 }
 
+// A point on a flexible body: modal_translation / modal_rotation are checked 3 x N where they are
+// read (file:line of the field), as for hinge points and sensors.
+TEST(ModelFileForces, ModalColumnsOfAPointOnAFlexibleBodyAreChecked) {
+  const std::string model = R"(flexdyn_model: 1
+name: flex_point
+bodies:
+  - name: panel
+    mass: 5
+    inertia: {xx: 1, yy: 1, zz: 1}
+    flexible:
+      modal_integrals: {a: [[0, 0], [0.1, 0], [0, 0.1]], d0: [[0, 0], [0, 0], [0, 0]]}
+      stiffness: {diagonal: [10, 40]}
+hinges:
+  - {name: h1, p: {body: inertial}, q: {body: panel}, type: free}
+force_elements:
+  - name: strut
+    from: {body: inertial, position: [0, 0, 1]}
+    to:
+      body: panel
+      modal_translation: [[0, 0], [1, 0], [0, 1]]
+    stiffness: 10
+    free_length: 0.5
+)";
+  Diagnostics d;
+  const ModelSpec spec = ReadModelText(model, "flex.yaml", &d);
+  ASSERT_FALSE(d.has_errors()) << d.FormatAll();
+  ASSERT_EQ(spec.force_elements.size(), 1u);
+  EXPECT_EQ(spec.force_elements[0].to.modal_translation.cols(), 2);
+  const std::string errors =
+      Errors(Replace(model, "[[0, 0], [1, 0], [0, 1]]", "[[0], [1], [0]]"));
+  EXPECT_NE(errors.find("bad.yaml:17:7: error: force_elements[strut].to.modal_translation: matrix is 3 x 1, "
+                        "expected 3 x 2 (3 x N for body 'panel' with N = 2 modes)"),
+            std::string::npos)
+      << errors;
+}
+
 }  // namespace
 }  // namespace flexdyn::io
