@@ -256,6 +256,11 @@ class TimeFunctionEditorTest : public QObject {
     QCOMPARE(editor->parameterBox("value")->value(), 0.01);
   }
 
+  // A press-and-hold on the spin box's up arrow steps the value several times (the press, then
+  // the spin box's own auto-repeat timers: after ~500 ms, then every ~150 ms) and is one undo
+  // step. The hold lasts until three repeats have arrived, not for a fixed time: on a loaded
+  // machine the repeats come late (a 900 ms hold once saw only the first one). The same with the
+  // keyboard: a held Up key (its auto-repeat presses sent as such) is one undo step as well.
   void heldArrowIsOneUndoStep() {
     auto w = OpenSample("gimballed_antenna.yaml");
     QVERIFY(w);
@@ -264,18 +269,44 @@ class TimeFunctionEditorTest : public QObject {
     QVERIFY(editor);
     QCOMPARE(editor->typeBox()->currentText(), QString("spin_up"));
     QuantitySpinBox* duration = editor->parameterBox("duration");
+    QVERIFY(duration);
+    QCOMPARE(duration->value(), 20.0);
     ShowInScrollArea(duration);
     QStyleOptionSpinBox option;
     option.initFrom(duration);
     option.subControls = QStyle::SC_SpinBoxUp;
     const QRect up = duration->style()->subControlRect(QStyle::CC_SpinBox, &option, QStyle::SC_SpinBoxUp, duration);
+    QSignalSpy steps(duration, qOverload<double>(&QDoubleSpinBox::valueChanged));
     QTest::mousePress(duration, Qt::LeftButton, {}, up.center());
-    QTest::qWait(900);  // the arrow auto-repeats while held
+    QCOMPARE(steps.count(), 1);  // the press itself
+    QTRY_VERIFY2_WITH_TIMEOUT(steps.count() >= 4,
+                              qPrintable(QString("%1 steps while held").arg(steps.count())), 30000);
     QTest::mouseRelease(duration, Qt::LeftButton, {}, up.center());
     const TimeFunctionSpec& spun = w->document()->spec().hinges[1].coordinates[2].prescribed;
+    QCOMPARE(spun.duration, duration->value());  // every step reached the document
     QVERIFY2(spun.duration > 20.0 + 2.0, qPrintable(QString("duration %1: too few repeats").arg(spun.duration)));
-    QCOMPARE(w->document()->undoStack()->count(), 1);
+    QCOMPARE(w->document()->undoStack()->count(), 1);  // the steps merged
     ExpectPreviewIsTheCoreFunction(editor, 60.0, [&](double t) { return TimeFunction(spun).Value(t); });
+    w->document()->undoStack()->undo();
+    QCOMPARE(w->document()->spec().hinges[1].coordinates[2].prescribed.duration, 20.0);
+    QCOMPARE(duration->value(), 20.0);
+
+    // Up held: a press, auto-repeats (each a release and a press marked auto-repeat, as the
+    // platform sends them), the release. Sent one after the other, without the event loop: no
+    // spin-box timer runs, each press is one step.
+    steps.clear();
+    QTest::simulateEvent(duration, true, Qt::Key_Up, Qt::NoModifier, QString(), false);
+    for (int i = 0; i < 4; ++i) {
+      QTest::simulateEvent(duration, false, Qt::Key_Up, Qt::NoModifier, QString(), true);
+      QTest::simulateEvent(duration, true, Qt::Key_Up, Qt::NoModifier, QString(), true);
+    }
+    QTest::simulateEvent(duration, false, Qt::Key_Up, Qt::NoModifier, QString(), false);
+    QVERIFY2(steps.count() >= 5, qPrintable(QString("%1 steps").arg(steps.count())));
+    const TimeFunctionSpec& keyed = w->document()->spec().hinges[1].coordinates[2].prescribed;
+    QCOMPARE(keyed.duration, duration->value());
+    QVERIFY2(keyed.duration >= 20.0 + 5.0, qPrintable(QString("duration %1").arg(keyed.duration)));
+    QCOMPARE(w->document()->undoStack()->count(), 1);  // the undone hold was replaced: one step
+    QCOMPARE(w->document()->undoStack()->index(), 1);
     w->document()->undoStack()->undo();
     QCOMPARE(w->document()->spec().hinges[1].coordinates[2].prescribed.duration, 20.0);
   }
