@@ -1,6 +1,7 @@
 # Planar four-bar linkage built from 3-D revolute hinges: a rigid closed loop whose constraints
-# are redundant (the out-of-plane ones repeat each other). FlexDyn projects the initial positions
-# onto the loop, picks the dependent rates, warns about the redundancy and uses minimum-norm
+# are redundant (the out-of-plane ones repeat each other). FlexDyn keeps the crank where it is
+# given (90 deg, 1 rad/s), closes the loop by correcting the two dependent angles (given to
+# 0.01 deg), picks the dependent rates, warns about the redundancy and uses minimum-norm
 # multipliers (CR-144020 would reject the loop: "indeterminate load path").
 # Links: crank a = 1 m, coupler b = 3 m, rocker c = 2 m, ground d = 3 m (Grashof crank-rocker).
 flexdyn_model: 1

@@ -324,8 +324,6 @@ bool SectionReader::Rotation(const Item& item, const std::string& what, Eigen::M
   return true;
 }
 
-// A signal-valued number: plain (SI) or "<number> <unit>" of any dimension (control signals
-// carry whatever unit they measure). With allow_inf, "inf", "-inf", ".inf", "-.inf" too.
 Eigen::MatrixXd ListedModes(const Eigen::MatrixXd& m, const std::vector<int>& listed, bool rows) {
   const Eigen::Index n = static_cast<Eigen::Index>(listed.size());
   const auto k = [&](Eigen::Index j) { return static_cast<Eigen::Index>(listed[static_cast<size_t>(j)] - 1); };
@@ -368,6 +366,8 @@ bool SectionReader::ModalColumns(const Item& item, const std::string& body, cons
   return false;
 }
 
+// A signal-valued number: plain (SI) or "<number> <unit>" of any dimension (control signals
+// carry whatever unit they measure). With allow_inf, "inf", "-inf", ".inf", "-.inf" too.
 bool SectionReader::AnyQuantity(const Item& item, double* value, bool allow_inf) {
   if (!ExpectScalar(item, "a number")) return false;
   const std::string s = item.node.Scalar();

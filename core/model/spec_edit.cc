@@ -25,12 +25,6 @@ bool NameTaken(const ModelSpec& spec, SpecSection section, const std::string& na
   return false;
 }
 
-int FindSensor(const ModelSpec& spec, const std::string& name) {
-  for (size_t i = 0; i < spec.sensors.size(); ++i)
-    if (spec.sensors[i].name == name) return static_cast<int>(i);
-  return -1;
-}
-
 std::string* NameOf(ModelSpec* spec, const SpecItem& item) {
   const int i = item.index;
   if (i < 0 || i >= io::SectionSize(*spec, item.section)) return nullptr;
