@@ -20,7 +20,7 @@ bool CompileLoopInitialState(const ModelSpec& spec, Model* model, Eigen::VectorX
   Eigen::VectorXd& q0 = *q_initial;
   Eigen::VectorXd& u0 = *u_initial;
   dynamics::Workspace ws(M);
-  // Position closure: Gauss-Newton with minimum-norm steps on the tree positions.
+  // Closure error of the loop hinges' constrained coordinates at positions q.
   auto closure = [&](const Eigen::VectorXd& q) {
     dynamics::UpdatePositions(M, 0.0, q, &ws);
     std::vector<double> e;
@@ -121,6 +121,7 @@ bool CompileLoopInitialState(const ModelSpec& spec, Model* model, Eigen::VectorX
       diags->Note(SourceLoc{spec.source_file}, M.position_names_[i],
                   "initial value " + MessageNumber(q_user(i)) + " replaced by " + MessageNumber(q0(i)) +
                       " to close the loop(s)");
+  // The run's dependent speeds, picked again at the closed pose (normally the same set).
   num_redundant = pick_dependent_speeds(q0, &dependent);
   dynamics::UpdatePositions(M, 0.0, q0, &ws);
   M.dependent_speeds_ = dependent;
