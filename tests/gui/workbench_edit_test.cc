@@ -187,7 +187,8 @@ class WorkbenchEditTest : public QObject {
     const auto items = tree->findItems("damper", Qt::MatchExactly | Qt::MatchRecursive);
     QVERIFY(!items.isEmpty());
     QTimer::singleShot(0, [] {
-      QTest::qWaitFor([] { return QApplication::activePopupWidget() != nullptr; }, 3000);
+      if (!QTest::qWaitFor([] { return QApplication::activePopupWidget() != nullptr; }, 3000))
+        qWarning("no context menu within 3 s");  // the shape count check below fails then
       auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
       if (!menu) return;
       for (QAction* a : menu->actions())

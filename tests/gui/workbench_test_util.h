@@ -64,7 +64,9 @@ inline void Drag(QWidget* target, const QPoint& from, const QPoint& to, int step
 /// Clicks the given button of the next modal message box that opens (e.g. a delete prompt).
 inline void AnswerNextMessageBox(QMessageBox::StandardButton answer) {
   QTimer::singleShot(0, [answer] {
-    QTest::qWaitFor([] { return QApplication::activeModalWidget() != nullptr; }, 3000);
+    // A box that never opens leaves the caller's own checks of the answer's effect to fail.
+    if (!QTest::qWaitFor([] { return QApplication::activeModalWidget() != nullptr; }, 3000))
+      qWarning("AnswerNextMessageBox: no modal message box within 3 s");
     if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
       box->button(answer)->click();
   });

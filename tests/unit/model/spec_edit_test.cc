@@ -133,8 +133,9 @@ TEST(SpecEdit, AddControllerBlockOfEveryType) {
     Diagnostics d;
     const bool compiled = Compile(back, CompileOptions{}, &d) != nullptr;
     EXPECT_EQ(compiled, sourceless) << d.FormatAll();
-    if (!sourceless && type != BlockType::kPlugin)
+    if (!sourceless && type != BlockType::kPlugin) {
       EXPECT_NE(d.FormatAll().find("has no input"), std::string::npos) << d.FormatAll();
+    }
     if (sourceless) continue;
     const bool one_input = type == BlockType::kTransferFunction || type == BlockType::kDiscreteTransferFunction ||
                            type == BlockType::kStateSpace || type == BlockType::kDiscreteStateSpace;
@@ -142,7 +143,9 @@ TEST(SpecEdit, AddControllerBlockOfEveryType) {
     back = RoundTrip(spec);
     Diagnostics d2;
     EXPECT_EQ(Compile(back, CompileOptions{}, &d2) != nullptr, type != BlockType::kPlugin) << d2.FormatAll();
-    if (type == BlockType::kPlugin) EXPECT_NE(d2.FormatAll().find("library"), std::string::npos) << d2.FormatAll();
+    if (type == BlockType::kPlugin) {
+      EXPECT_NE(d2.FormatAll().find("library"), std::string::npos) << d2.FormatAll();
+    }
   }
   ModelSpec spec = Sample("three_axis_slew.yaml");
   EXPECT_THROW(AddControllerBlock(&spec, 1, BlockType::kGain, "g"), std::invalid_argument);
